@@ -3,7 +3,7 @@
 // hardware timing, exchanging poses with its neighbours over LCM multicast
 // (channels and clocks: agent_node.hpp).
 #include <CLI/CLI.hpp>
-
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -30,6 +30,10 @@ int doMain(int argc, char** argv) {
   swarm::bridge::dieWithParent();
   const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(args.path, args.overrides);
   swarm::agent::AgentNode node(spec, id, opt);
+  // Setup (the scenario, the stress design: dense N x N work for an
+  // N-agent formation) leaves freed heap behind that glibc keeps; give it
+  // back, so each of 100 agent processes holds only what its loop uses.
+  malloc_trim(0);
   const int rc = node.run();
   // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
   // wake-up pipe before unsubscribing its internal channel and prints a

@@ -96,7 +96,7 @@ AgentNode::AgentNode(const scenario::ScenarioSpec& spec, int id, const AgentOpti
   // Before LCM starts its reader thread, which inherits the scheduling class
   // and affinity (applied later, it stayed SCHED_OTHER under --fifo).
   realtime_ = bridge::applyRealtime(opt_.realtime);
-  bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url);
+  bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url, bridge::ReceivePath::kDirect);
   if (!spec_.security.auth_key_file.empty()) {
     std::set<std::string> kinds(spec_.security.signed_kinds.begin(), spec_.security.signed_kinds.end());
     bus_->enableAuth(std::make_shared<bridge::Authenticator>(
@@ -170,6 +170,7 @@ AgentNode::AgentNode(const scenario::ScenarioSpec& spec, int id, const AgentOpti
           return true;
         });
   }
+  sim_channels_ = {brain_->physical() ? bridge::senseChannel(id_) : bridge::kTickChannel};
   std::vector<std::string> published{bridge::poseChannel(id_), bridge::statusChannel(id_), bridge::kAffineChannel};
   if (brain_->physical()) published.push_back(bridge::commandChannel(id_));
   bus_->announce(published);
@@ -250,8 +251,12 @@ bool AgentNode::waitLockstepInputs(int64_t k) {
     }
     if (simLost()) return false;
     const int64_t slice_ns = static_cast<int64_t>(std::llround(spec_.timing.dt_control_s * 1e9));
-    bus_->handleUntil(bridge::monoNowNs() + slice_ns,
-                      [&] { return bridge::stopRequested() || run_ended_ || (newestSimTick() >= k && neighboursIn(k)); });
+    const auto ready = [&] { return bridge::stopRequested() || run_ended_ || (newestSimTick() >= k && neighboursIn(k)); };
+    // The simulator's tick comes last (it waits for every agent's tick k-1):
+    // until it is in, sleep on its channel only, so the neighbours' poses and
+    // the formation's parameters of k-1 do not wake this loop one by one.
+    if (newestSimTick() < k) bus_->handleUntilAny(bridge::monoNowNs() + slice_ns, sim_channels_, ready);
+    else bus_->handleUntil(bridge::monoNowNs() + slice_ns, ready);
     maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING);
   }
   return false;

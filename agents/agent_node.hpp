@@ -100,6 +100,7 @@ class AgentNode {
   std::unique_ptr<autonomy::AgentBrain> brain_;
   std::string realtime_;  // what applyRealtime put in effect
   std::unique_ptr<bridge::Bus> bus_;
+  std::vector<std::string> sim_channels_;  // the simulator's message that starts a tick for this agent
   std::map<int, Neighbour> neighbours_;
   std::map<int, PoseHistory> history_;
   AffineHistory affine_history_;

@@ -5,6 +5,7 @@
 // (see sim_node.hpp for channels and the two clocks).
 #include <CLI/CLI.hpp>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -31,6 +32,7 @@ int doMain(int argc, char** argv) {
   swarm::bridge::dieWithParent();
   const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(args.path, args.overrides);
   swarm::sim::SimNode node(spec, opt);
+  malloc_trim(0);  // return the heap that setup (world, formation) freed
   const int rc = node.run();
   // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
   // wake-up pipe before unsubscribing its internal channel and prints a

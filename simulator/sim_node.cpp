@@ -48,7 +48,7 @@ SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt) : sp
     agents_[id] = t;
   }
 
-  bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url);
+  bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url, bridge::ReceivePath::kDirect);
   if (!spec_.security.auth_key_file.empty()) {
     std::set<std::string> kinds(spec_.security.signed_kinds.begin(), spec_.security.signed_kinds.end());
     bus_->enableAuth(std::make_shared<bridge::Authenticator>(

@@ -6,6 +6,8 @@
 #include <random>
 #include <set>
 
+#include "bridge/channels.hpp"
+#include "bridge/lcm_url.hpp"
 #include "scenario/lattice.hpp"
 
 namespace swarm::scenario {
@@ -197,10 +199,13 @@ std::vector<int> ScenarioSpec::allIds() const {
 std::string defaultLcmUrl(int num_agents) {
   // mpudpm maps every channel onto one of nports ports (by a hash of its
   // name), so a process only wakes for the ports of the channels it
-  // subscribes to. The stock lcm-logger joins every port it learns of through
-  // select(), so keep nports well under FD_SETSIZE (1024).
-  const int channels = 5 * num_agents + 8;
-  const int nports = std::clamp(4 * channels, 64, 1000);
+  // subscribes to. ~4 ports per channel, and of those counts the one that
+  // keeps the swarm's channels off LCM's internal ports and apart from each
+  // other (bridge::choosePortCount). The stock lcm-logger joins every port it
+  // learns of through select(), so stay well under FD_SETSIZE (1024).
+  const std::vector<std::string> channels = bridge::swarmChannels(num_agents);
+  const int lo = std::clamp(4 * static_cast<int>(channels.size()), 64, 900);
+  const int nports = bridge::choosePortCount(channels, lo, std::min(lo + 100, 1000));
   return "mpudpm://239.255.76.67:7667?ttl=0&nports=" + std::to_string(nports) + "&recv_buf_size=4194304";
 }
 

@@ -1,7 +1,12 @@
-# The LCM bridge every process links: channel names, the Bus (strict decode,
-# counters, deep queues, optional HMAC signing) and the process runtime
-# (clocks, signals, real-time scheduling). The pure cores never link this.
+# swarm_wire: channel names and LCM URL / port rules. No LCM, no I/O, so the
+# pure scenario loader can choose a URL with it.
+add_library(swarm_wire channels.cpp lcm_url.cpp)
+target_include_directories(swarm_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+
+# The LCM bridge every process links: the Bus (strict decode, counters, deep
+# queues, optional HMAC signing, the direct receive path) and the process
+# runtime (clocks, signals, real-time scheduling). The pure cores never link this.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
-add_library(swarm_bridge channels.cpp bus.cpp auth.cpp runtime.cpp payload_guard.cpp message_checks.cpp)
+add_library(swarm_bridge bus.cpp auth.cpp runtime.cpp payload_guard.cpp message_checks.cpp udpm_receiver.cpp)
 target_include_directories(swarm_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swarm_bridge PUBLIC swarm_lcmtypes PkgConfig::LCM PkgConfig::SODIUM Threads::Threads)
+target_link_libraries(swarm_bridge PUBLIC swarm_wire swarm_lcmtypes PkgConfig::LCM PkgConfig::SODIUM Threads::Threads)

@@ -4,6 +4,7 @@
 #include <time.h>
 
 #include <cerrno>
+#include <algorithm>
 #include <chrono>
 
 #include "bridge/channels.hpp"
@@ -33,13 +34,23 @@ int waitReadable(int fd, int64_t timeout_ns) {
   return r;
 }
 
+// Waits until one of `fds` is readable or the timeout [ns] passes.
+// Returns >0 readable, 0 timeout or signal, <0 error.
+int waitAny(std::vector<pollfd>& fds, int64_t timeout_ns) {
+  timespec ts{static_cast<time_t>(timeout_ns / 1000000000LL), static_cast<long>(timeout_ns % 1000000000LL)};
+  const int r = ppoll(fds.data(), fds.size(), &ts, nullptr);
+  if (r < 0 && errno == EINTR) return 0;
+  return r;
+}
+
 }  // namespace
 
-Bus::Bus(const std::string& url) : url_(url), lcm_(url) {
+Bus::Bus(const std::string& url, ReceivePath path) : url_(url), lcm_(url) {
   if (!lcm_.good())
     throw std::runtime_error("LCM could not start on '" + url +
                              "' (bad URL, or no multicast route: `ip link set lo multicast on; "
                              "ip route add 224.0.0.0/4 dev lo`)");
+  if (path == ReceivePath::kDirect && isMulticastUrl(url)) direct_ = std::make_unique<UdpmReceiver>(url);
 }
 
 Bus::~Bus() {
@@ -61,8 +72,15 @@ bool Bus::channelSigned(const std::string& channel) const {
 void Bus::Handler::onMessage(const lcm::ReceiveBuffer* rbuf, const std::string& ch) { fn(*rbuf, ch); }
 
 void Bus::addHandler(const std::string& channel,
-                     std::function<void(const lcm::ReceiveBuffer&, const std::string&)> fn, int queue_capacity) {
+                     std::function<void(const lcm::ReceiveBuffer&, const std::string&)> fn, int queue_capacity,
+                     bool exact_channel) {
   handlers_.push_back(std::make_unique<Handler>(Handler{this, channel, std::move(fn)}));
+  if (direct_ && exact_channel) {
+    // The kernel socket buffer is the queue here (recv_buf_size= of the URL).
+    direct_->add(channel);
+    direct_handlers_[channel].push_back(handlers_.back().get());
+    return;
+  }
   lcm::Subscription* sub = lcm_.subscribe(channel, &Handler::onMessage, handlers_.back().get());
   if (sub == nullptr) throw std::runtime_error("LCM refused the subscription to '" + channel + "'");
   sub->setQueueCapacity(queue_capacity);
@@ -72,7 +90,20 @@ void Bus::addHandler(const std::string& channel,
 void Bus::subscribeRaw(const std::string& channel_regex,
                        std::function<void(const lcm::ReceiveBuffer&, const std::string&)> handler,
                        int queue_capacity) {
-  addHandler(channel_regex, std::move(handler), queue_capacity);
+  addHandler(channel_regex, std::move(handler), queue_capacity, /*exact_channel=*/false);
+}
+
+void Bus::dispatchDirect(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
+  const auto it = direct_handlers_.find(channel);
+  if (it == direct_handlers_.end()) return;
+  lcm::ReceiveBuffer rbuf{const_cast<uint8_t*>(data), static_cast<uint32_t>(size), recv_utime};
+  for (Handler* h : it->second) h->fn(rbuf, channel);
+}
+
+int Bus::drainDirect() {
+  return direct_->drain([this](const std::string& ch, const uint8_t* data, size_t size, int64_t utime) {
+    dispatchDirect(ch, data, size, utime);
+  });
 }
 
 bool Bus::unwrap(const lcm::ReceiveBuffer& rbuf, const std::string& channel, const uint8_t** payload,
@@ -118,6 +149,22 @@ void Bus::announce(const std::vector<std::string>& channels) {
 }
 
 int Bus::handleUntil(int64_t deadline_mono_ns, const std::function<bool()>& stop) {
+  if (direct_) {
+    int handled = 0;
+    const bool use_lcm = !subscriptions_.empty();
+    while (true) {
+      if (stop && stop()) return handled;
+      const int64_t remaining = deadline_mono_ns - monoNowNs();
+      if (remaining <= 0) return handled;
+      wait_fds_.assign(direct_->pollFds().begin(), direct_->pollFds().end());
+      if (use_lcm) wait_fds_.push_back(pollfd{lcm_.getFileno(), POLLIN, 0});
+      const int r = waitAny(wait_fds_, remaining);
+      if (r < 0) return handled;
+      if (r == 0) continue;
+      handled += drainDirect();
+      if (use_lcm && (wait_fds_.back().revents & POLLIN) && !(stop && stop()) && lcm_.handle() == 0) ++handled;
+    }
+  }
   int handled = 0;
   const int fd = lcm_.getFileno();
   while (true) {
@@ -131,8 +178,34 @@ int Bus::handleUntil(int64_t deadline_mono_ns, const std::function<bool()>& stop
   }
 }
 
+int Bus::handleUntilAny(int64_t deadline_mono_ns, const std::vector<std::string>& wake_channels,
+                        const std::function<bool()>& stop) {
+  if (!direct_ || !subscriptions_.empty()) return handleUntil(deadline_mono_ns, stop);
+  const std::vector<pollfd>& sockets = direct_->pollFds();
+  wait_fds_.clear();
+  for (const std::string& ch : wake_channels) {
+    const int s = direct_->socketOf(ch);
+    if (s < 0) throw std::logic_error("handleUntilAny: not subscribed to " + ch);
+    const bool dup = std::any_of(wait_fds_.begin(), wait_fds_.end(), [&](const pollfd& p) { return p.fd == sockets[s].fd; });
+    if (!dup) wait_fds_.push_back(pollfd{sockets[s].fd, POLLIN, 0});
+  }
+  int handled = 0;
+  while (true) {
+    if (stop && stop()) return handled;
+    const int64_t remaining = deadline_mono_ns - monoNowNs();
+    if (remaining <= 0) return handled + drainDirect();
+    const int r = waitAny(wait_fds_, remaining);
+    if (r < 0) return handled;
+    if (r > 0) handled += drainDirect();
+  }
+}
+
 int Bus::drain() {
   int handled = 0;
+  if (direct_) {
+    handled += drainDirect();
+    if (subscriptions_.empty()) return handled;
+  }
   const int fd = lcm_.getFileno();
   while (waitReadable(fd, 0) > 0) {
     if (lcm_.handle() != 0) break;

@@ -11,6 +11,13 @@
 // microsecond deadlines, and announcing channels so that regex subscribers
 // such as the stock lcm-logger learn an mpudpm port before the first message.
 //
+// Receive paths: LCM's own (its reader thread queues every datagram and
+// wakes the handling thread through a pipe), or direct (ReceivePath::kDirect,
+// udpm/mpudpm URLs only): exact-channel subscriptions are read from sockets
+// of the Bus's own in the calling thread (udpm_receiver.hpp), so a loop that
+// sleeps to its deadline and drains wakes once per tick, not twice per
+// message. Publishing, regex subscriptions and announce() always use LCM.
+//
 // Threading: one thread only may call handle*/publish on a Bus (LCM rule).
 #pragma once
 
@@ -18,6 +25,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -27,6 +35,7 @@
 #include "bridge/auth.hpp"
 #include "bridge/message_checks.hpp"
 #include "bridge/payload_guard.hpp"
+#include "bridge/udpm_receiver.hpp"
 
 namespace swarm::bridge {
 
@@ -47,11 +56,16 @@ struct RxInfo {
   int64_t recv_utime;  // [us] wall clock when LCM received the packet
 };
 
+enum class ReceivePath {
+  kLcm,     // lcm::LCM's reader thread and handle()
+  kDirect,  // own sockets, read in the caller's thread (falls back to kLcm for non-multicast URLs)
+};
+
 class Bus {
  public:
   /// Opens the LCM URL; throws std::runtime_error when LCM cannot start
   /// (bad URL, no multicast route: the message says how to fix it).
-  explicit Bus(const std::string& url);
+  explicit Bus(const std::string& url, ReceivePath path = ReceivePath::kLcm);
   ~Bus();
   Bus(const Bus&) = delete;
   Bus& operator=(const Bus&) = delete;
@@ -84,15 +98,27 @@ class Bus {
   void announce(const std::vector<std::string>& channels);
 
   /// Handles messages until the CLOCK_MONOTONIC deadline [ns]; returns the
-  /// number of messages handled. `stop` (if set) is checked after each message
-  /// and ends the wait early when it returns true.
+  /// number of messages handled. `stop` (if set) ends the wait early when it
+  /// returns true: on LCM's path it is checked after each message; on the
+  /// direct path after each wake-up has handled everything queued (so a
+  /// message never waits unhandled behind one that arrived after it).
   int handleUntil(int64_t deadline_mono_ns, const std::function<bool()>& stop = {});
+  /// Like handleUntil, but (direct path) sleeps only until a message on one
+  /// of `wake_channels` arrives, then handles what is queued on every
+  /// channel; at the deadline it also handles what is queued, so nothing
+  /// waits longer than that. For a lockstep loop that knows which message
+  /// comes last in a tick: the others no longer wake it one by one. On LCM's
+  /// path the same as handleUntil.
+  int handleUntilAny(int64_t deadline_mono_ns, const std::vector<std::string>& wake_channels,
+                     const std::function<bool()>& stop = {});
   /// Handles everything already queued without blocking.
   int drain();
 
   const BusCounters& counters() const { return counters_; }
   BusCounters& mutableCounters() { return counters_; }
   lcm::LCM& lcm() { return lcm_; }
+  /// The direct path's socket counters (nullptr on LCM's path).
+  const UdpmCounters* directCounters() const { return direct_ ? &direct_->counters() : nullptr; }
 
  private:
   struct Handler {
@@ -107,13 +133,20 @@ class Bus {
               size_t* size);
   bool channelSigned(const std::string& channel) const;
   void addHandler(const std::string& channel,
-                  std::function<void(const lcm::ReceiveBuffer&, const std::string&)> fn, int queue_capacity);
+                  std::function<void(const lcm::ReceiveBuffer&, const std::string&)> fn, int queue_capacity,
+                  bool exact_channel);
+  // Hands a message read by the direct path to its channel's handlers.
+  void dispatchDirect(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime);
+  int drainDirect();
 
   std::string url_;
   lcm::LCM lcm_;
   BusCounters counters_;
   std::vector<std::unique_ptr<Handler>> handlers_;
-  std::vector<lcm::Subscription*> subscriptions_;
+  std::vector<lcm::Subscription*> subscriptions_;  // on LCM's path
+  std::unique_ptr<UdpmReceiver> direct_;
+  std::map<std::string, std::vector<Handler*>> direct_handlers_;
+  std::vector<pollfd> wait_fds_;
   std::shared_ptr<Authenticator> auth_;
   std::set<std::string> signed_kinds_;
   std::vector<uint8_t> scratch_;
@@ -159,7 +192,7 @@ void Bus::subscribe(const std::string& channel, std::function<bool(const Msg&, c
         else
           ++counters_.rejected;
       },
-      queue_capacity);
+      queue_capacity, /*exact_channel=*/true);
 }
 
 template <class Msg>

@@ -9,6 +9,13 @@ std::string commandChannel(int id) { return kPrefix + "CMD_" + std::to_string(id
 std::string poseChannel(int id) { return kPrefix + "POSE_" + std::to_string(id); }
 std::string statusChannel(int id) { return kPrefix + "STATUS_" + std::to_string(id); }
 
+std::vector<std::string> swarmChannels(int num_agents) {
+  std::vector<std::string> out{kAffineChannel, kTickChannel, kEventChannel, kSimStatusChannel, kRunInfoChannel};
+  for (int id = 1; id <= num_agents; ++id)
+    for (const auto& ch : {senseChannel(id), commandChannel(id), poseChannel(id), statusChannel(id)}) out.push_back(ch);
+  return out;
+}
+
 std::optional<int> channelId(const std::string& channel) {
   const size_t us = channel.rfind('_');
   if (us == std::string::npos || us + 1 >= channel.size()) return std::nullopt;

@@ -15,6 +15,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace swarm::bridge {
 
@@ -29,6 +30,9 @@ inline const std::string kTickChannel = "SWARM_TICK";
 inline const std::string kEventChannel = "SWARM_EVENT";
 inline const std::string kSimStatusChannel = "SWARM_SIM_STATUS";
 inline const std::string kRunInfoChannel = "SWARM_RUN_INFO";
+
+/// Every channel of a swarm of `num_agents` agents (ids 1..num_agents).
+std::vector<std::string> swarmChannels(int num_agents);
 
 /// The id suffix of a per-drone channel ("SWARM_CMD_12" -> 12), or nullopt
 /// when the channel has no valid numeric suffix.

@@ -34,6 +34,7 @@ struct DroneTrack {
   int ticks = 0;
   int landing_ticks = 0;    // in MODE_FAILSAFE_LAND or MODE_LANDED
   double min_z_after = 1e9; // [m] lowest altitude after `after_tick`
+  double z_at = -1;         // [m] altitude at `after_tick`
 };
 
 DroneTrack track(const std::string& log, int id, int64_t after_tick) {
@@ -45,6 +46,7 @@ DroneTrack track(const std::string& log, int id, int64_t after_tick) {
     swarmmsg::drone_sense_t m;
     if (m.decode(ev.data.data(), 0, static_cast<int>(ev.data.size())) != static_cast<int>(ev.data.size())) continue;
     ++t.ticks;
+    if (m.tick == after_tick) t.z_at = m.state.p_W[2];
     if (m.tick <= after_tick) continue;
     t.landing_ticks += m.state.mode == swarmmsg::drone_state_t::MODE_FAILSAFE_LAND ||
                        m.state.mode == swarmmsg::drone_state_t::MODE_LANDED;
@@ -147,8 +149,13 @@ TEST_F(Signing, WithoutSigningAForgedCommandTakesOverTheDrone) {
   // How soon the first forgery wins over the agent's own commands depends on
   // where the injector's messages fall between lockstep ticks (983 and 1,154
   // of the 1,700 ticks after t = 3 s in two runs): ask for a landing, not a time.
+  // Which of the agent's and the forger's commands of a tick comes last (and
+  // is applied) depends on scheduling too: under CI's -j2 load the drone
+  // once came down only to 0.87 m instead of landing. The forgeries
+  // winning for 300 ticks and pulling it down is what this control shows.
   EXPECT_GT(t.landing_ticks, 300) << "without signing, drone " << kDroneI << " obeys forged LAND commands";
-  EXPECT_LT(t.min_z_after, 0.2) << "and lands";
+  ASSERT_GT(t.z_at, 0.5) << "drone " << kDroneI << " was flying when the forgeries began";
+  EXPECT_LT(t.min_z_after, t.z_at - 0.5) << "and comes down";
   const nlohmann::json m = report(dir + "/swarm.lcmlog", dir + "/report");
   takeMetrics(m);
   behaviour("Without signing the forged LAND commands were obeyed: drone " + std::to_string(kDroneI) + " spent " +

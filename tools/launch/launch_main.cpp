@@ -60,6 +60,7 @@ struct Options {
   std::optional<double> restart_delay_s;
   bool end_on_agent_death = false;
   bool no_report = false;
+  int logger_nice = 5;
   bool quiet = false;
   std::string bin_dir;
   std::vector<std::string> sim_args, agent_args;
@@ -188,6 +189,10 @@ int doMain(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   app.add_flag("--end-on-agent-death", o.end_on_agent_death, "end the run when an agent dies");
   app.add_flag("--no-report", o.no_report, "skip swarm-report after the run");
+  app.add_option("--logger-nice", o.logger_nice,
+                 "niceness of lcm-logger (default 5: it yields to the simulator and agents, and catches up in "
+                 "batches; negative values need privilege)")
+      ->check(CLI::Range(-20, 19));
   app.add_flag("--quiet", o.quiet, "print only problems and the summary");
   app.add_option("--bin-dir", o.bin_dir, "where swarm-sim, swarm-agent, ... are (default: next to swarm-launch)");
   app.add_option("--sim-arg", o.sim_args, "extra argument for swarm-sim (repeatable)");
@@ -244,13 +249,18 @@ int doMain(int argc, char** argv) {
   try {
     // The stock logger keeps LCM's default subscription queue of 30 messages
     // and drops the rest silently when its thread is descheduled during a
-    // burst: preload the shim that raises it (lcm_queue_shim.c), and give it
-    // the CPU first (niceness -10, when permitted).
+    // burst: preload the shim that raises it (lcm_queue_shim.c). With that
+    // deep queue the recorder can lag, so it yields the CPU (niceness 5) to
+    // the simulator and the agents, whose deadlines matter, and catches up in
+    // batches, which also costs it fewer wake-ups per message. Not more:
+    // at 10 it lagged so far that its socket-by-socket reads reordered the
+    // log across channels (6,372 messages behind their tick in a 150 s
+    // lockstep run). Measured in docs/PERFORMANCE.md ("The recorder's priority").
     ChildSpec logger{"logger",
                      {"lcm-logger", "-q", "--lcm-url=" + plan.lcm_url, o.out_dir + "/swarm.lcmlog"},
                      o.out_dir + "/logs/logger.log",
                      2 /*SIGINT: lcm-logger flushes and closes the log*/,
-                     -10};
+                     o.logger_nice};
     const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
     if (fs::exists(shim)) logger.env.emplace_back("LD_PRELOAD", shim);
     else ev.note("warning", "no " + shim + ": lcm-logger keeps LCM's 30-message queue and may drop bursts");

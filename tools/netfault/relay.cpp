@@ -22,7 +22,6 @@
 #include <fstream>
 #include <iostream>
 #include <queue>
-#include <regex>
 #include <stdexcept>
 
 namespace swarm::netfault {
@@ -73,34 +72,6 @@ void raiseFileLimit(size_t needed) {
 }
 
 }  // namespace
-
-LcmGroup parseLcmUrl(const std::string& url) {
-  static const std::regex re(R"(^(udpm|mpudpm)://([0-9.]+):([0-9]+)(\?(.*))?$)");
-  std::smatch m;
-  if (!std::regex_match(url, m, re)) throw std::invalid_argument("not a udpm:// or mpudpm:// URL: " + url);
-  LcmGroup g;
-  g.address = m[2];
-  g.base_port = std::stoi(m[3]);
-  g.nports = 1;
-  in_addr a{};
-  if (inet_aton(g.address.c_str(), &a) == 0 || !IN_MULTICAST(ntohl(a.s_addr)))
-    throw std::invalid_argument("not a multicast address: " + g.address);
-  const bool multiport = m[1] == "mpudpm";
-  bool have_nports = false;
-  const std::string query = m[5];
-  static const std::regex kv(R"(([a-z_]+)=([^&]*))");
-  for (auto it = std::sregex_iterator(query.begin(), query.end(), kv); it != std::sregex_iterator(); ++it) {
-    if ((*it)[1] == "nports") {
-      g.nports = std::stoi((*it)[2]);
-      have_nports = true;
-    }
-  }
-  if (multiport && !have_nports) throw std::invalid_argument("mpudpm URL without nports=: " + url);
-  if (!multiport) g.nports = 1;
-  if (g.nports < 1 || g.base_port < 1 || g.base_port + g.nports - 1 > 65535)
-    throw std::invalid_argument("port range out of bounds: " + url);
-  return g;
-}
 
 struct Relay::Impl {
   struct Member {

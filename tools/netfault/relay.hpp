@@ -21,19 +21,13 @@
 #include <string>
 #include <vector>
 
+#include "bridge/lcm_url.hpp"
 #include "fault_model.hpp"
 
 namespace swarm::netfault {
 
-/// The multicast group and port range of an LCM URL.
-struct LcmGroup {
-  std::string address = "239.255.76.67";
-  int base_port = 7667;
-  int nports = 1;
-};
-/// Parses "udpm://A:P?..." (one port) or "mpudpm://A:P?...&nports=N...".
-/// Throws std::invalid_argument for any other provider or a malformed URL.
-LcmGroup parseLcmUrl(const std::string& url);
+using bridge::LcmGroup;
+using bridge::parseLcmUrl;
 
 struct MemberSpec {
   std::string netns;  // name under /run/netns, or "self" for the relay's own namespace
