@@ -1,7 +1,7 @@
 // swarm-bench-summary: tools/swarm-bench's one table, from the JSON the
 // benchmarks wrote in the same run:
 //   swarm-bench-summary --formation F --dynamics F --world F --render F
-//                       --timing F --sweep F     (each optional)
+//                       --timing F --lockstep F --sweep F     (each optional)
 // One line per figure: what, value, the same-run baseline or raw reference
 // beside it and their ratio, and the benchmark it came from. A missing or
 // unreadable file is reported on its line, never guessed.
@@ -119,6 +119,24 @@ void timing(const json& j) {
       fmt("kernel rcvbuf drops %.0f", num(a["kernel_udp"], "rcvbuf_errors")), "swarm-timing");
 }
 
+// The paper's 7 agents in lockstep (tools/swarm-bench writes this file:
+// simulated_s, wall_s of the whole swarm-launch command, the run's metrics).
+void lockstep(const json& j) {
+  const std::string what = "lockstep, paper's 7 agents, full log";
+  if (j.contains("error")) {
+    row(what, "run failed", j["error"].get<std::string>(), "swarm-launch");
+    return;
+  }
+  const json m = load(j.value("metrics", std::string()), "swarm-report");
+  const double rtf = m.is_null() ? 0.0 : m.value("sim_status", json::object()).value("realtime_factor", 0.0);
+  const double wall = num(j, "wall_s"), sim = num(j, "simulated_s");
+  row(what, fmt("%.1f sim s / wall s", rtf), "peer gym-pybullet-drones: 2.3", "swarm-launch");
+  row("  the whole command (start-up, log, report)", fmt2("%.0f s in %.1f s", sim, wall),
+      fmt("%.1f sim s / wall s", wall > 0 ? sim / wall : 0.0), "swarm-launch");
+  if (!m.is_null())
+    row("  messages dropped (log against publishers)", fmt("%.0f", num(m, "messages_dropped")), "", "swarm-report");
+}
+
 void sweep(const json& j) {
   for (const json& p : j.value("points", json::array())) {
     const std::string n = "scale N=" + std::to_string(p.value("agents", 0));
@@ -148,13 +166,14 @@ void sweep(const json& j) {
 }
 
 int doMain(int argc, char** argv) {
-  std::string f_formation, f_dynamics, f_world, f_render, f_timing, f_sweep;
+  std::string f_formation, f_dynamics, f_world, f_render, f_timing, f_lockstep, f_sweep;
   CLI::App app{"swarm-bench-summary: one table from the benchmarks' JSON"};
   app.add_option("--formation", f_formation);
   app.add_option("--dynamics", f_dynamics);
   app.add_option("--world", f_world);
   app.add_option("--render", f_render);
   app.add_option("--timing", f_timing);
+  app.add_option("--lockstep", f_lockstep);
   app.add_option("--sweep", f_sweep);
   CLI11_PARSE(app, argc, argv);
   row("figure", "value", "beside it (same run)", "benchmark");
@@ -164,6 +183,7 @@ int doMain(int argc, char** argv) {
   if (json j = load(f_world, "swarm-bench-world"); !j.is_null()) world(j);
   if (json j = load(f_render, "swarm-bench-render"); !j.is_null()) render(j);
   if (json j = load(f_timing, "swarm-timing"); !j.is_null()) timing(j);
+  if (json j = load(f_lockstep, "swarm-launch (lockstep)"); !j.is_null()) lockstep(j);
   if (json j = load(f_sweep, "swarm-bench-system"); !j.is_null()) sweep(j);
   return 0;
 }
