@@ -3,44 +3,28 @@
 #include <poll.h>
 #include <time.h>
 
-#include <cerrno>
 #include <algorithm>
-#include <chrono>
+#include <cerrno>
 
 #include "bridge/channels.hpp"
+#include "bridge/runtime.hpp"
 
 namespace swarm::bridge {
 namespace {
 
-int64_t monoNowNs() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+// Waits until one of `fds` (`n` of them) is readable or the timeout [ns]
+// passes. Returns >0 readable, 0 timeout or signal, <0 error.
+int waitAny(pollfd* fds, size_t n, int64_t timeout_ns) {
+  timespec ts{static_cast<time_t>(timeout_ns / 1000000000LL), static_cast<long>(timeout_ns % 1000000000LL)};
+  const int r = ppoll(fds, n, &ts, nullptr);
+  if (r < 0 && errno == EINTR) return 0;
+  return r;
 }
 
-int64_t wallNowUs() {
-  timespec ts;
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000LL + ts.tv_nsec / 1000;
-}
-
-// Waits until the LCM socket is readable or the timeout [ns] passes.
-// Returns >0 readable, 0 timeout, <0 error (other than EINTR).
+// The same for one descriptor (LCM's wake-up pipe).
 int waitReadable(int fd, int64_t timeout_ns) {
   pollfd pfd{fd, POLLIN, 0};
-  timespec ts{static_cast<time_t>(timeout_ns / 1000000000LL), static_cast<long>(timeout_ns % 1000000000LL)};
-  const int r = ppoll(&pfd, 1, &ts, nullptr);
-  if (r < 0 && errno == EINTR) return 0;
-  return r;
-}
-
-// Waits until one of `fds` is readable or the timeout [ns] passes.
-// Returns >0 readable, 0 timeout or signal, <0 error.
-int waitAny(std::vector<pollfd>& fds, int64_t timeout_ns) {
-  timespec ts{static_cast<time_t>(timeout_ns / 1000000000LL), static_cast<long>(timeout_ns % 1000000000LL)};
-  const int r = ppoll(fds.data(), fds.size(), &ts, nullptr);
-  if (r < 0 && errno == EINTR) return 0;
-  return r;
+  return waitAny(&pfd, 1, timeout_ns);
 }
 
 }  // namespace
@@ -152,13 +136,13 @@ int Bus::handleUntil(int64_t deadline_mono_ns, const std::function<bool()>& stop
   if (direct_) {
     int handled = 0;
     const bool use_lcm = !subscriptions_.empty();
+    wait_fds_.assign(direct_->pollFds().begin(), direct_->pollFds().end());
+    if (use_lcm) wait_fds_.push_back(pollfd{lcm_.getFileno(), POLLIN, 0});
     while (true) {
       if (stop && stop()) return handled;
       const int64_t remaining = deadline_mono_ns - monoNowNs();
       if (remaining <= 0) return handled;
-      wait_fds_.assign(direct_->pollFds().begin(), direct_->pollFds().end());
-      if (use_lcm) wait_fds_.push_back(pollfd{lcm_.getFileno(), POLLIN, 0});
-      const int r = waitAny(wait_fds_, remaining);
+      const int r = waitAny(wait_fds_.data(), wait_fds_.size(), remaining);
       if (r < 0) return handled;
       if (r == 0) continue;
       handled += drainDirect();
@@ -194,7 +178,7 @@ int Bus::handleUntilAny(int64_t deadline_mono_ns, const std::vector<std::string>
     if (stop && stop()) return handled;
     const int64_t remaining = deadline_mono_ns - monoNowNs();
     if (remaining <= 0) return handled + drainDirect();
-    const int r = waitAny(wait_fds_, remaining);
+    const int r = waitAny(wait_fds_.data(), wait_fds_.size(), remaining);
     if (r < 0) return handled;
     if (r > 0) handled += drainDirect();
   }

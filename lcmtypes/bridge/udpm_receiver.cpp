@@ -11,6 +11,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "bridge/runtime.hpp"
+
 namespace swarm::bridge {
 namespace {
 
@@ -26,12 +28,6 @@ uint32_t be32(const uint8_t* p) {
   return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | uint32_t{p[3]};
 }
 uint16_t be16(const uint8_t* p) { return static_cast<uint16_t>((p[0] << 8) | p[1]); }
-
-int64_t wallNowUs() {
-  timespec ts{};
-  clock_gettime(CLOCK_REALTIME, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000LL + ts.tv_nsec / 1000;
-}
 
 [[noreturn]] void fail(const std::string& what) {
   throw std::runtime_error("direct LCM receive: " + what + ": " + std::strerror(errno));
@@ -157,7 +153,7 @@ int UdpmReceiver::socketOf(const std::string& channel) const {
   return it == socket_of_port_.end() ? -1 : static_cast<int>(it->second);
 }
 
-bool UdpmReceiver::parse(size_t slot, std::string* channel, const uint8_t** data, size_t* size) {
+bool UdpmReceiver::parse(size_t slot, std::string* channel, const uint8_t** data, size_t* size, int64_t* recv_utime) {
   const int i = static_cast<int>(slot);
   const uint8_t* p = batch_->data(i);
   const size_t n = batch_->hdr[i].msg_len;
@@ -179,6 +175,7 @@ bool UdpmReceiver::parse(size_t slot, std::string* channel, const uint8_t** data
     }
     *data = p + kShortHeader + len + 1;
     *size = n - kShortHeader - len - 1;
+    *recv_utime = batch_->recvUtime(i);
     return true;
   }
   if (magic != kMagicLong || n < kLongHeader) {
@@ -254,7 +251,7 @@ bool UdpmReceiver::parse(size_t slot, std::string* channel, const uint8_t** data
   }
   *data = assembled_.data();
   *size = assembled_.size();
-  assembled_stamp_ = stamp;
+  *recv_utime = stamp;
   return true;
 }
 
@@ -282,11 +279,11 @@ int UdpmReceiver::drain(const Deliver& deliver) {
       for (int i = 0; i < n; ++i) {
         const uint8_t* data = nullptr;
         size_t size = 0;
-        const bool long_message = be32(batch_->data(i)) == kMagicLong;
-        if (!parse(static_cast<size_t>(i), &channel, &data, &size)) continue;
+        int64_t recv_utime = 0;
+        if (!parse(static_cast<size_t>(i), &channel, &data, &size, &recv_utime)) continue;
         ++counters_.delivered;
         ++delivered;
-        deliver(channel, data, size, long_message ? assembled_stamp_ : batch_->recvUtime(i));
+        deliver(channel, data, size, recv_utime);
       }
     } while (n == kSlots);
   }

@@ -80,9 +80,10 @@ class UdpmReceiver {
   struct Fragmented;
   // Reads up to kSlots datagrams from one socket; returns how many.
   int readBatch(size_t socket_index);
-  // Parses one datagram; returns true and fills channel/payload when it
-  // completes a message of a subscribed channel.
-  bool parse(size_t slot, std::string* channel, const uint8_t** data, size_t* size);
+  // Parses one datagram; returns true and fills channel, payload and receive
+  // time (of a long message's first fragment) when it completes a message of
+  // a subscribed channel.
+  bool parse(size_t slot, std::string* channel, const uint8_t** data, size_t* size, int64_t* recv_utime);
 
   LcmGroup group_;
   std::unordered_set<std::string> channels_;
@@ -96,7 +97,6 @@ class UdpmReceiver {
   std::unique_ptr<Batch> batch_;
   std::vector<std::unique_ptr<Fragmented>> fragments_;  // messages being reassembled
   std::vector<uint8_t> assembled_;  // the last long message completed
-  int64_t assembled_stamp_ = 0;
   UdpmCounters counters_;
 };
 

@@ -42,6 +42,19 @@ TEST(LcmUrl, PortsFollowLcmsDjb2Rule) {
   EXPECT_EQ(portForChannel(parseLcmUrl("udpm://239.255.76.67:7000"), "SWARM_TICK"), 7000);
 }
 
+// How many channels share a port with another, counting each channel on a
+// port of LCM's internal channels 1000 times.
+int sharedPorts(const std::vector<std::string>& channels, int nports) {
+  LcmGroup g;
+  g.multiport = true;
+  g.nports = nports;
+  std::map<int, int> load;
+  for (const auto& c : lcmInternalChannels()) load[portForChannel(g, c)] = 1000;
+  int shared = 0;
+  for (const auto& c : channels) shared += load[portForChannel(g, c)]++;
+  return shared;
+}
+
 TEST(LcmUrl, ChosenPortCountKeepsTheSwarmOffLcmsInternalPorts) {
   for (int n : {5, 7, 25, 100}) {
     const std::vector<std::string> channels = swarmChannels(n);
@@ -49,21 +62,10 @@ TEST(LcmUrl, ChosenPortCountKeepsTheSwarmOffLcmsInternalPorts) {
     const int nports = choosePortCount(channels, lo, lo + 100);
     EXPECT_GE(nports, lo);
     EXPECT_LE(nports, lo + 100);
-    LcmGroup g;
-    g.multiport = true;
-    g.nports = nports;
-    std::map<int, int> load;
-    for (const auto& c : lcmInternalChannels()) load[portForChannel(g, c)] = 1000;
-    int shared = 0;
-    for (const auto& c : channels) shared += load[portForChannel(g, c)]++;
+    const int shared = sharedPorts(channels, nports);
     EXPECT_LT(shared, 1000) << n << " agents: a swarm channel shares a port with LCM's internal channels";
     // The choice is never worse than the range's first count.
-    g.nports = lo;
-    std::map<int, int> load_lo;
-    for (const auto& c : lcmInternalChannels()) load_lo[portForChannel(g, c)] = 1000;
-    int shared_lo = 0;
-    for (const auto& c : channels) shared_lo += load_lo[portForChannel(g, c)]++;
-    EXPECT_LE(shared, shared_lo);
+    EXPECT_LE(shared, sharedPorts(channels, lo));
   }
   // 7 agents at the old fixed count (4 ports per channel = 172): SWARM_TICK
   // landed on #!mpudpm_CH2PRT_REQ's port and woke every process's LCM thread.
