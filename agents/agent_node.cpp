@@ -317,6 +317,11 @@ autonomy::Inputs AgentNode::gatherInputs(int64_t k, double t_s, double dt_s) {
         const auto& h = scan_.hit_W[static_cast<size_t>(b)];
         if (std::isfinite(h[0]) && std::isfinite(h[1]) && std::isfinite(h[2]))
           in.hits.push_back(formation::RangeHit{Eigen::Vector3d(h[0], h[1], h[2]), b});
+      } else if (scan_.status[static_cast<size_t>(b)] == swarmmsg::range_scan_t::STATUS_NO_RETURN) {
+        const auto& u = scan_.dir_W[static_cast<size_t>(b)];
+        const Eigen::Vector3d end = Eigen::Vector3d(scan_.origin_W[0], scan_.origin_W[1], scan_.origin_W[2]) +
+                                    static_cast<double>(scan_.max_range_m) * Eigen::Vector3d(u[0], u[1], u[2]);
+        if (end.allFinite()) in.clear_ends_W.push_back(end);
       }
     for (int j = 0; j < scan_.num_nearby; ++j) {
       const auto& pp = scan_.nearby_p_W[static_cast<size_t>(j)];
@@ -340,7 +345,8 @@ void AgentNode::publishOutputs(const autonomy::Outputs& out, int64_t k, double t
   pose.role = static_cast<int8_t>(brain_->actingRole());
   pose.flags = static_cast<int8_t>((brain_->physical() && state_.p_W[2] > 0.05 ? swarmmsg::agent_pose_t::FLAG_AIRBORNE : 0) |
                                    (out.avoiding ? swarmmsg::agent_pose_t::FLAG_AVOIDING : 0) |
-                                   (out.degraded ? swarmmsg::agent_pose_t::FLAG_DEGRADED : 0));
+                                   (out.degraded ? swarmmsg::agent_pose_t::FLAG_DEGRADED : 0) |
+                                   (out.reconfiguring ? swarmmsg::agent_pose_t::FLAG_RECONFIGURING : 0));
   put(pose.p_W, out.p_W);
   put(pose.v_W, out.v_W);
   put(pose.v_cmd_W, out.v_cmd_W);

@@ -10,6 +10,8 @@
 #include "autonomy/mission.hpp"
 #include "formation/safety_filter.hpp"
 #include "dynamics/outer_loop.hpp"
+#include "world/world.hpp"
+#include "world/world_spec.hpp"
 #include "formation/command_limits.hpp"
 
 namespace swarm::autonomy {
@@ -36,6 +38,9 @@ constexpr double kBlockedFraction = 0.3;
 // It flies back to its place on its own; relative sensing still avoids it.
 constexpr double kRejoinTolerance_m = 0.5;
 constexpr double kBlockedMinSpeed_mps = 0.3;
+// Obstacle points within this height of the pilot count for the shape
+// planner (a 2D formation flies at one altitude).
+constexpr double kPlannerSliceHalf_m = 0.3;
 constexpr double kSlideSpeed_mps = 1.0;
 
 formation::AffineState extrapolate(const formation::AffineState& s, double tau) {
@@ -79,6 +84,8 @@ struct AgentBrain::Impl {
   std::unique_ptr<formation::FollowerController> follower;
   std::unique_ptr<formation::LeaderController> leader;
   std::unique_ptr<formation::AvoidanceTerms> avoidance;
+  std::unique_ptr<formation::ShapePlanner> planner;  // acting pilot: A(t) and route offset from the environment
+  std::vector<formation::ObstaclePoint> seen_scratch, clear_scratch;
   MissionPath mission;
   bool took_over = false;
   bool first_step = true;
@@ -147,9 +154,24 @@ struct AgentBrain::Impl {
       ag.beams_per_revolution = spec.sensor.pattern == world::SensorSpec::Pattern::Ring ? spec.sensor.beams : 0;
       avoidance = std::make_unique<formation::AvoidanceTerms>(ag, dim, id);
     }
+    if (spec.control.planner.enabled && (configured == Role::Pilot || successor_rank > 0)) makePlanner();
     mission = MissionPath(spec.mission.waypoints, spec.mission.cruise_speed_mps, spec.mission.waypoint_radius_m,
                           spec.control.pilot.position_gain, dim, spec.mission.cruise_accel_mps2);
     hold_p_W = spec.start_positions[static_cast<size_t>(id - 1)];
+  }
+
+  void makePlanner() {
+    std::vector<bool> physical;
+    for (int k = 1; k <= spec.numAgents(); ++k) physical.push_back(spec.isPhysical(k));
+    planner = std::make_unique<formation::ShapePlanner>(spec.control.planner, spec.formation.nominal, physical,
+                                                        spec.roles.pilot_id, airframe.body_radius_m);
+    if (!spec.control.planner.known_map) return;
+    // Known obstacles: the map's surface at the flight altitude.
+    const world::World map = world::World::build(world::loadWorldFile(spec.world_path));
+    std::vector<formation::ObstaclePoint> known;
+    for (const Eigen::Vector3d& c : map.surfaceVoxelCenters())
+      if (std::abs(c.z() - spec.mission.altitude_m) <= kPlannerSliceHalf_m) known.push_back(c.head<2>());
+    planner->addKnownPoints(known);
   }
 
   double altitudeOf(const Eigen::Vector3d& r) const { return dim == 2 ? spec.mission.altitude_m : spec.mission.altitude_m + r.z(); }
@@ -221,6 +243,7 @@ struct AgentBrain::Impl {
     }
     const auto o = avoidance->compute(in.own.state.p_W, in.own.state.v_W, in.hits, nearby_scratch);
     out.avoiding = o.u_obstacle_W.squaredNorm() > 1e-12 || o.u_collision_W.squaredNorm() > 1e-12;
+    out.reconfiguring = o.u_reconfiguration_W.norm() > kReconfigurationActive_mps;
     return o.u_total_W;
   }
 
@@ -281,8 +304,22 @@ struct AgentBrain::Impl {
     return a_cmd + (v_safe - v_pred) / horizon_s;
   }
 
+  /// The planner's shape and route offset for this tick (the scripted shape
+  /// and no offset without a planner or before take-off).
+  formation::ShapePlanner::Plan planFor(const Inputs& in, const Eigen::Vector3d& p_me, bool flying) {
+    formation::ShapePlanner::Plan plan;
+    plan.shape = shapeAt(in.t_s);
+    if (!planner || !flying) return plan;
+    seen_scratch.clear();
+    for (const formation::RangeHit& h : in.hits)
+      if (std::abs(h.point_W.z() - p_me.z()) <= kPlannerSliceHalf_m) seen_scratch.push_back(h.point_W.head<2>());
+    clear_scratch.clear();
+    for (const Eigen::Vector3d& e : in.clear_ends_W) clear_scratch.push_back(e.head<2>());
+    const auto [from, to] = mission.segment();
+    return planner->update(plan.shape, p_me, from, to, seen_scratch, clear_scratch, in.dt_s);
+  }
+
   void stepPilot(const Inputs& in, Outputs& out) {
-    const formation::AffineState shape = shapeAt(in.t_s);
     Eigen::Vector3d p_me, v_me;
     const bool physical = spec.isPhysical(id);
     if (physical) {
@@ -298,13 +335,26 @@ struct AgentBrain::Impl {
       p_me = virtual_p_W;
       v_me = Eigen::Vector3d::Zero();
     }
+    const bool flying = took_over || in.t_s >= spec.mission.takeoff_s;
+    const formation::ShapePlanner::Plan plan = planFor(in, p_me, flying);
+    const formation::AffineState& shape = plan.shape;
     // The route is the pilot slot's; a successor flies it offset by its own slot.
     const Eigen::Vector3d slot_offset = shape.A * (r_pilot - r_i);
     Eigen::Vector3d v_cmd;
-    if (!took_over && in.t_s < spec.mission.takeoff_s) {
+    if (!flying) {
       v_cmd = spec.control.pilot.hold_gain * (hold_p_W - p_me);
     } else {
-      v_cmd = mission.velocity(p_me + slot_offset, in.dt_s);
+      // The planned offset moves the route's line sideways: fly along the
+      // shifted line, and onto it at the planned rate.
+      const auto [from, to] = mission.segment();
+      Eigen::Vector3d n_route(-(to - from).y(), (to - from).x(), 0.0);
+      n_route = n_route.norm() > 1e-9 ? Eigen::Vector3d(n_route.normalized()) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d p_slot = p_me + slot_offset;
+      v_cmd = mission.velocity(p_slot - plan.offset_m * n_route, in.dt_s);
+      if (planner) {
+        const double c_me = (p_slot - to).dot(n_route);
+        v_cmd += n_route * (plan.offset_rate_mps + spec.control.planner.cross_track_gain_per_s * (plan.offset_m - c_me));
+      }
     }
     v_cmd = formation::maskToDimension(v_cmd, dim);
     if (dim == 2) v_cmd.z() = 0;
@@ -447,6 +497,7 @@ struct AgentBrain::Impl {
         v_prev_cmd = v_form;
         has_v_prev = true;
       }
+      v_form_pub = v_form;
       c.a_cmd_W = formFeedForward(v_form, in.dt_s);
       c.v_cmd_W = safeVelocity(in, formation::clampNorm(v_form + u_avoid, spec.control.follower.max_speed_mps), out);
       if (capped) c.a_cmd_W.setZero();
@@ -454,10 +505,11 @@ struct AgentBrain::Impl {
     vehicleCommand(in, c.v_cmd_W, c.a_cmd_W, accel, altitudeOf(r_i), 0.0, out);
     out.p_W = in.own.state.p_W;
     out.v_W = in.own.state.v_W;
-    out.v_cmd_W = accel ? in.own.state.v_W : c.v_cmd_W;
+    out.v_cmd_W = accel ? in.own.state.v_W : v_form_pub;
     out.a_W = out.a_des_W;
     out.degraded |= !in.affine.valid;
   }
+  Eigen::Vector3d v_form_pub = Eigen::Vector3d::Zero();
 
   /// A successor takes the pilot role when the formation's parameters have
   /// been silent for pilot_lost_s times its rank (so successors do not race).

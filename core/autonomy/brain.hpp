@@ -71,16 +71,25 @@ struct Inputs {
   std::vector<NeighbourPose> neighbours;   // in neighbourIds() order
   AffineInput affine;
   std::vector<formation::RangeHit> hits;   // range-sensor returns this tick
+  std::vector<Eigen::Vector3d> clear_ends_W;  // [m] far ends of the beams that returned nothing (free to there)
   std::vector<SeenDrone> nearby;
 };
+
+/// Eq. 17 counts as acting when its term exceeds this speed [m/s] (it is
+/// never exactly zero while two same-wing drones are within sensing range).
+constexpr double kReconfigurationActive_mps = 0.02;
 
 struct Outputs {
   // The pose shared with neighbours: measured position and velocity, the
   // commanded velocity (what the single-integrator laws call p_dot) and the
   // commanded acceleration.
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero(), v_W = Eigen::Vector3d::Zero(), a_W = Eigen::Vector3d::Zero();
+  // For a follower, the formation law's velocity without its own avoidance
+  // terms: a neighbour feeds it forward (Theorem 3), and one drone's swerve
+  // must not propagate through Omega_ff^-1 to the whole formation.
   Eigen::Vector3d v_cmd_W = Eigen::Vector3d::Zero();
   bool avoiding = false;
+  bool reconfiguring = false;       // the same-wing term (eq. 17) pushed by more than kReconfigurationActive_mps
   bool degraded = false;            // a neighbour or the affine parameters are stale
   // The flight command (physical agents).
   bool has_command = false;

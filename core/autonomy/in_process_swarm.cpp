@@ -4,6 +4,7 @@
 
 #include "dynamics/airframe.hpp"
 #include "formation/stress.hpp"
+#include "formation/wing_span.hpp"
 #include "world/world.hpp"
 #include "world/world_spec.hpp"
 
@@ -72,6 +73,8 @@ struct InProcessSwarm::Impl {
         for (size_t bi = 0; bi < beams.size(); ++bi)
           if (beams[bi].status == world::beam_status::kHit)
             in.hits.push_back(formation::RangeHit{beams[bi].hit_W.cast<double>(), static_cast<int>(bi)});
+          else if (beams[bi].status == world::beam_status::kNoReturn)
+            in.clear_ends_W.push_back(beams[bi].hit_W.cast<double>());
         fleet->nearby(idx, nearby);
         for (const auto& n : nearby) in.nearby.push_back(SeenDrone{n.id, n.p_W, n.v_W});
       }
@@ -108,6 +111,7 @@ struct InProcessSwarm::Impl {
         fleet->submit(id, c, k, t);
       }
       sample.any_avoiding |= now[i].avoiding;
+      sample.any_reconfiguring |= now[i].reconfiguring;
     }
     // Formation error at this tick, against the parameters of this tick.
     if (next_affine.valid) {
@@ -121,6 +125,12 @@ struct InProcessSwarm::Impl {
       }
       sample.formation_error_m = std::sqrt(e2);
     }
+    std::vector<Eigen::Vector3d> p_drones, v_drones;
+    for (int i = 0; i < fleet->size(); ++i) {
+      p_drones.push_back(fleet->view(i).state.p_W);
+      v_drones.push_back(fleet->view(i).state.v_W);
+    }
+    sample.wing_span_m = formation::wingSpan(p_drones, v_drones).value_or(0.0);
     for (int i = 0; i < fleet->size(); ++i) {
       const simulation::DroneView v = fleet->view(i);
       sample.min_clearance_m = std::min(sample.min_clearance_m, v.clearance_m);

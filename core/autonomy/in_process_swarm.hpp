@@ -21,6 +21,8 @@ struct SwarmSample {
   double min_clearance_m = 1e9;       // body surface to obstacles
   int collisions = 0;                 // new contacts this tick
   bool any_avoiding = false;
+  bool any_reconfiguring = false;     // some drone's eq. 17 term acted
+  double wing_span_m = 0.0;           // [m] physical drones across the direction of flight (0: not moving)
 };
 
 class InProcessSwarm {

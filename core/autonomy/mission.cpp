@@ -17,7 +17,17 @@ Eigen::Vector3d MissionPath::flat(const Eigen::Vector3d& v) const {
   return dimension_ == 2 ? Eigen::Vector3d(v.x(), v.y(), 0.0) : v;
 }
 
+std::pair<Eigen::Vector3d, Eigen::Vector3d> MissionPath::segment() const {
+  if (waypoints_.empty()) return {start_W_, start_W_};
+  const Eigen::Vector3d from = index_ > 0 ? waypoints_[index_ - 1] : start_W_;
+  return {from, waypoints_[index_]};
+}
+
 Eigen::Vector3d MissionPath::velocity(const Eigen::Vector3d& p_W, double dt_s) {
+  if (!has_start_) {
+    start_W_ = p_W;
+    has_start_ = true;
+  }
   const Eigen::Vector3d want = raw(p_W);
   Eigen::Vector3d dv = want - v_prev_;
   const double max_dv = max_accel_ * std::max(0.0, dt_s);

@@ -5,6 +5,7 @@
 
 #include <Eigen/Dense>
 
+#include <utility>
 #include <vector>
 
 namespace swarm::autonomy {
@@ -26,6 +27,9 @@ class MissionPath {
   void resumeFrom(const Eigen::Vector3d& p_W);
   bool finished() const { return index_ + 1 >= waypoints_.size() && reached_last_; }
   size_t currentIndex() const { return index_; }
+  /// The segment being flown, as (from, to): from the previous waypoint (or
+  /// where the route was first asked for) to the current one.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> segment() const;
   const std::vector<Eigen::Vector3d>& waypoints() const { return waypoints_; }
 
  private:
@@ -37,6 +41,8 @@ class MissionPath {
   int dimension_ = 2;
   size_t index_ = 0;
   bool reached_last_ = false;
+  Eigen::Vector3d start_W_ = Eigen::Vector3d::Zero();
+  bool has_start_ = false;
 };
 
 }  // namespace swarm::autonomy

@@ -17,6 +17,8 @@ add_library(swarm_formation
   avoidance.cpp
   avoidance_config.cpp
   virtual_leader.cpp
-  safety_filter.cpp)
+  safety_filter.cpp
+  shape_planner.cpp
+  wing_span.cpp)
 target_include_directories(swarm_formation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(swarm_formation PUBLIC swarm_common Eigen3::Eigen)

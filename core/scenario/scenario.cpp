@@ -162,6 +162,7 @@ void loadControl(const Node& n, ScenarioSpec& s) {
     c.safety.drone_margin_m = sf.getNonNegative("drone_margin_m", c.safety.drone_margin_m);
     c.safety.drone_gain_per_s = sf.getPositive("drone_gain_per_s", c.safety.drone_gain_per_s);
   }
+  if (n.has("planner")) c.planner = formation::loadShapePlannerConfig(n.child("planner"));
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "formation/formation_spec.hpp"
 #include "formation/safety_filter.hpp"
 #include "formation/laws.hpp"
+#include "formation/shape_planner.hpp"
 #include "world/range_sensor.hpp"
 
 namespace swarm::scenario {
@@ -78,6 +79,7 @@ struct Control {
   double leader_gain = 1.5;           // [1/s] physical leaders: Corollary-1 tracking gain
   double theorem3_relaxation = 0.0;   // Jacobi relaxation of the implicit Theorem-3 law (0: automatic)
   formation::SafetyGains safety;      // closing-speed cap towards obstacles and drones
+  formation::ShapePlannerConfig planner;  // the pilot's choice of A(t) and route offset from what it senses
 };
 
 struct Disturbance {

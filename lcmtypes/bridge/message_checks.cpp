@@ -87,7 +87,7 @@ const char* malformedReason(const swarmmsg::agent_pose_t& m, const std::string& 
   if (m.role < swarmmsg::agent_pose_t::ROLE_PILOT || m.role > swarmmsg::agent_pose_t::ROLE_FOLLOWER)
     return "unknown role";
   constexpr int kFlags = swarmmsg::agent_pose_t::FLAG_AIRBORNE | swarmmsg::agent_pose_t::FLAG_AVOIDING |
-                         swarmmsg::agent_pose_t::FLAG_DEGRADED;
+                         swarmmsg::agent_pose_t::FLAG_DEGRADED | swarmmsg::agent_pose_t::FLAG_RECONFIGURING;
   if ((m.flags & ~kFlags) != 0) return "unknown flag bits";
   if (!finite(m.p_W) || !finite(m.v_W) || !finite(m.v_cmd_W) || !finite(m.a_W)) return "non-finite pose";
   if (!bounded(m.p_W) || !bounded(m.v_W) || !bounded(m.v_cmd_W) || !bounded(m.a_W)) return "pose out of bounds";

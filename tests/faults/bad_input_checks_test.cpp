@@ -183,7 +183,7 @@ TEST(BadInputChecks, StructuralChecksNameWhatIsWrong) {
   EXPECT_STREQ(bridge::malformedReason(sense, bridge::senseChannel(4)), "unknown beam status");
 
   auto pose = decoded(bridge::poseChannel(3), swarmmsg::agent_pose_t{});
-  pose.flags = 8;
+  pose.flags = 16;  // the first bit no FLAG_* uses
   EXPECT_STREQ(bridge::malformedReason(pose, bridge::poseChannel(3)), "unknown flag bits");
   auto status = decoded(bridge::kSimStatusChannel, swarmmsg::sim_status_t{});
   status.drones_in_failsafe = status.physical_drones + 1;

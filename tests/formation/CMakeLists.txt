@@ -2,7 +2,7 @@
 # and a small integration test of the swarm-stress tool.
 swarm_add_gtest(NAME formation_test
   SOURCES formation_spec_test.cpp stress_test.cpp affine_test.cpp laws_test.cpp leader_law_test.cpp
-          avoidance_test.cpp virtual_leader_test.cpp closed_loop.cpp
+          avoidance_test.cpp virtual_leader_test.cpp closed_loop.cpp shape_planner_test.cpp
   LIBS swarm_formation)
 target_compile_definitions(formation_test PRIVATE
   SWARM_FORMATIONS_DIR="${PROJECT_SOURCE_DIR}/config/formations"

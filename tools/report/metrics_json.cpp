@@ -60,6 +60,7 @@ json droneJson(const DroneMetrics& d, double dt_s) {
               {"collisions", d.collisions},
               {"collided_ticks", d.collided_ticks},
               {"avoiding_time_s", static_cast<double>(d.avoiding_ticks) * dt_s},
+              {"reconfiguring_ticks", d.reconfiguring_ticks},
               {"failsafe_events", d.failsafe_events},
               {"observed_state_gaps", d.observed_state_gaps},
               {"observed_pose_gaps", d.observed_pose_gaps}};
@@ -112,6 +113,11 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   j["formation_error_max_time_s"] = m.formation_error_max_m ? json(sec(m.formation_error_max_utime)) : json(nullptr);
   j["formation_error_final_m"] = opt(m.formation_error_final_m);
   j["formation_error_max_after_convergence_m"] = opt(m.formation_error_max_after_convergence_m);
+  j["formation_error_mean_after_convergence_m"] = opt(m.formation_error_mean_after_convergence_m);
+  j["wing_span_formed_m"] = opt(m.wing_span_formed_m);
+  j["wing_span_min_avoiding_m"] = opt(m.wing_span_min_avoiding_m);
+  j["wing_span_min_time_s"] = m.wing_span_min_avoiding_m ? json(sec(m.wing_span_min_utime)) : json(nullptr);
+  j["reconfiguring_ticks"] = m.reconfiguring_ticks;
   j["formation_error_samples"] = m.formation_error_samples;
   j["convergence_time_s"] = optSec(m.convergence_utime);
 

@@ -17,6 +17,11 @@
 //   min_obstacle_clearance_m      [m] min drone_state_t.clearance_m; min_obstacle_clearance_drone, ..._time_s
 //   formation_error_max_m, formation_error_max_time_s, formation_error_final_m   [m] sqrt(sum_followers |p_i - p*_i|^2)
 //   formation_error_max_after_convergence_m      [m] max from convergence_time_s on
+//   formation_error_mean_after_convergence_m     [m] mean over the ticks from convergence_time_s on
+//   wing_span_formed_m            [m] median span of the drones across their mean direction of flight, once formed
+//                                 and outside avoidance episodes (the shape's own span; null when never formed)
+//   wing_span_min_avoiding_m      [m] narrowest span during an avoidance episode once formed; wing_span_min_time_s
+//   reconfiguring_ticks           ticks in which some agent had FLAG_RECONFIGURING (paper eq. 17 acted)
 //   formation_error_samples       ticks where the formation error could be computed (all followers' states + affine)
 //   convergence_time_s            [s] first t with error < tolerance on all of [t, t + hold_s]; null if never
 //   deadline_misses               sum over agents of agent_status_t.deadline_misses (latest per process)

@@ -231,6 +231,8 @@ void RunAccumulator::track(const TickFrame& f) {
     }
     m_.formation_error_final_m = f.formation_error_m;
   }
+  if (f.reconfiguring) ++m_.reconfiguring_ticks;
+  if (std::isfinite(f.wing_span_m)) wing_span_series_.emplace_back(f.utime, f.wing_span_m);
   if (f.avoiding) {
     avoiding_utimes_.push_back(f.utime);
     std::set<int>& who = avoiding_agents_[f.utime];
@@ -251,6 +253,7 @@ void RunAccumulator::track(const TickFrame& f) {
       if (d.role == kRoleUnknown) d.role = pose->second.role;
       keepMax(d.max_accel_cmd_m_s2, pose->second.a_W.norm());
       if (pose->second.flags & kFlagAvoiding) ++d.avoiding_ticks;
+      if (pose->second.flags & kFlagReconfiguring) ++d.reconfiguring_ticks;
     }
     if (state != f.states.end()) {
       d.physical = true;
@@ -283,9 +286,17 @@ void RunAccumulator::analyseSeries(RunMetrics& out) const {
   const double tol = out.tolerance_m;
   const int64_t hold_us = toUs(out.hold_s);
   if (tol > 0) out.convergence_utime = firstSettledTime(error_series_, tol, hold_us);
-  if (out.convergence_utime)
+  if (out.convergence_utime) {
+    double sum = 0.0;
+    int64_t n = 0;
     for (const ErrorSample& s : error_series_)
-      if (s.utime >= *out.convergence_utime) keepMax(out.formation_error_max_after_convergence_m, s.error_m);
+      if (s.utime >= *out.convergence_utime) {
+        keepMax(out.formation_error_max_after_convergence_m, s.error_m);
+        sum += s.error_m;
+        ++n;
+      }
+    if (n > 0) out.formation_error_mean_after_convergence_m = sum / static_cast<double>(n);
+  }
 
   // Consecutive flagged ticks are one tick apart: the gap allowed is on top of that.
   const double dt_s = run_ && run_->dt_control_s > 0 ? run_->dt_control_s : 0.01;
@@ -304,6 +315,27 @@ void RunAccumulator::analyseSeries(RunMetrics& out) const {
     ep.peak_error_until_recovered_m = peakError(error_series_, Interval{iv.start_utime, std::max(until, iv.end_utime)});
     out.avoidance.push_back(ep);
   }
+  wingSpans(out);
+}
+
+void RunAccumulator::wingSpans(RunMetrics& out) const {
+  if (!out.convergence_utime) return;
+  std::vector<double> formed;
+  for (const auto& [utime, span] : wing_span_series_) {
+    if (utime < *out.convergence_utime) continue;
+    const bool avoiding = std::any_of(out.avoidance.begin(), out.avoidance.end(), [&](const AvoidanceEpisode& ep) {
+      return utime >= ep.start_utime && utime <= ep.end_utime;
+    });
+    if (!avoiding) {
+      formed.push_back(span);
+    } else if (!(span >= out.wing_span_min_avoiding_m.value_or(INFINITY))) {
+      out.wing_span_min_avoiding_m = span;
+      out.wing_span_min_utime = utime;
+    }
+  }
+  if (formed.empty()) return;
+  std::nth_element(formed.begin(), formed.begin() + formed.size() / 2, formed.end());
+  out.wing_span_formed_m = formed[formed.size() / 2];
 }
 
 void RunAccumulator::fillPerDrone(RunMetrics& out) {

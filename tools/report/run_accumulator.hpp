@@ -102,6 +102,7 @@ class RunAccumulator {
   double holdS() const;
   double toleranceM() const;
   void analyseSeries(RunMetrics& out) const;
+  void wingSpans(RunMetrics& out) const;
   void fillPerDrone(RunMetrics& out);
 
   AccumulatorOptions opt_;
@@ -120,6 +121,7 @@ class RunAccumulator {
   RunMetrics m_;                                  // run-level values filled while streaming
   std::vector<ErrorSample> error_series_;
   std::vector<int64_t> avoiding_utimes_;
+  std::vector<std::pair<int64_t, double>> wing_span_series_;  // (utime, span [m]) of ticks with one
   std::map<int64_t, std::set<int>> avoiding_agents_;  // utime -> agents flagged then
 };
 

@@ -36,6 +36,7 @@ struct DroneMetrics {
   int collisions = 0;                             // collision episodes involving this drone
   int64_t collided_ticks = 0;                     // ticks with drone_state_t.collided set
   int64_t avoiding_ticks = 0;                     // ticks with FLAG_AVOIDING
+  int64_t reconfiguring_ticks = 0;                // ticks with FLAG_RECONFIGURING (paper eq. 17 acted)
   int failsafe_events = 0;                        // KIND_FAILSAFE_HOVER/LAND for this drone
   int64_t observed_state_gaps = 0;                // ticks missing between consecutive drone_state_t
   int64_t observed_pose_gaps = 0;                 // agent_pose_t.seq numbers missing in what was read
@@ -99,6 +100,13 @@ struct RunMetrics {
   int64_t formation_error_max_utime = 0;
   std::optional<int64_t> convergence_utime;
   std::optional<double> formation_error_max_after_convergence_m;
+  std::optional<double> formation_error_mean_after_convergence_m;
+  // Wing span (physical drones across their mean direction of flight): once
+  // formed and moving, the narrowest during an avoidance episode, and the
+  // median outside them (the shape's own span).
+  std::optional<double> wing_span_min_avoiding_m, wing_span_formed_m;
+  int64_t wing_span_min_utime = 0;
+  int64_t reconfiguring_ticks = 0;    // ticks in which some agent's eq. 17 term acted
   int64_t formation_error_samples = 0;
 
   std::vector<AvoidanceEpisode> avoidance;

@@ -2,6 +2,8 @@
 
 #include <Eigen/Dense>
 
+#include "formation/wing_span.hpp"
+
 namespace swarm::report {
 
 const Eigen::Vector3d* TickFrame::position(int id) const {
@@ -18,8 +20,16 @@ const Eigen::Vector3d* TickFrame::velocity(int id) const {
 
 void evaluateFrame(TickFrame& frame, const RunDescription* run, const std::optional<AffineMap>& affine) {
   frame.affine = affine;
-  for (const auto& [id, pose] : frame.poses)
+  for (const auto& [id, pose] : frame.poses) {
     if (pose.flags & kFlagAvoiding) frame.avoiding = true;
+    if (pose.flags & kFlagReconfiguring) frame.reconfiguring = true;
+  }
+  std::vector<Eigen::Vector3d> p_drones, v_drones;
+  for (const auto& [id, s] : frame.states) {
+    p_drones.push_back(s.p_W);
+    v_drones.push_back(s.v_W);
+  }
+  frame.wing_span_m = formation::wingSpan(p_drones, v_drones).value_or(kNaN);
 
   // Closest pair of drone centres: O(N^2) is ~5000 pairs at 100 drones, cheap next to I/O.
   for (auto a = frame.states.begin(); a != frame.states.end(); ++a) {

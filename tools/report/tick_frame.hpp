@@ -41,7 +41,8 @@ struct RangeSample {  // range_scan_t summary
   int hits = 0;               // beams with STATUS_HIT
 };
 
-constexpr int8_t kFlagAvoiding = 2;  // agent_pose_t.FLAG_AVOIDING
+constexpr int8_t kFlagAvoiding = 2;        // agent_pose_t.FLAG_AVOIDING
+constexpr int8_t kFlagReconfiguring = 8;   // agent_pose_t.FLAG_RECONFIGURING
 
 struct TickFrame {
   int64_t tick = 0;
@@ -65,6 +66,8 @@ struct TickFrame {
   double min_clearance_m = kNaN;                // [m] over the physical drones this tick
   int min_clearance_id = 0;
   bool avoiding = false;                        // some agent had FLAG_AVOIDING
+  bool reconfiguring = false;                   // some agent had FLAG_RECONFIGURING
+  double wing_span_m = kNaN;                    // [m] drones across their mean direction of flight (formation/wing_span.hpp)
 
   /// Position of an agent this tick: ground truth for a drone, else its pose.
   const Eigen::Vector3d* position(int id) const;

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
     double max_err = 0, min_d = 1e9, min_c = 1e9, settled_sum = 0, settled_max = 0;
     int64_t settled_n = 0;
     int collisions = 0;
+    int64_t reconfiguring_ticks = 0;
+    double min_span = 1e9;
     for (int64_t k = 0; k < ticks; ++k) {
       const auto s = swarm.step();
       if (s.t_s > spec.mission.takeoff_s) max_err = std::max(max_err, s.formation_error_m);
@@ -45,9 +47,12 @@ int main(int argc, char** argv) {
       min_d = std::min(min_d, s.min_interdrone_m);
       min_c = std::min(min_c, s.min_clearance_m);
       collisions += s.collisions;
+      reconfiguring_ticks += s.any_reconfiguring;
+      if (s.t_s > spec.mission.takeoff_s && s.wing_span_m > 0) min_span = std::min(min_span, s.wing_span_m);
       if (k % print_every == 0)
-        std::printf("t=%6.2f err=%6.3f min_dist=%5.2f min_clear=%5.2f %s%s\n", s.t_s, s.formation_error_m, s.min_interdrone_m,
-                    s.min_clearance_m, s.any_avoiding ? "avoiding" : "", s.collisions ? " COLLISION" : "");
+        std::printf("t=%6.2f err=%6.3f min_dist=%5.2f min_clear=%5.2f span=%5.2f %s%s%s\n", s.t_s, s.formation_error_m,
+                    s.min_interdrone_m, s.min_clearance_m, s.wing_span_m, s.any_avoiding ? "avoiding" : "",
+                    s.any_reconfiguring ? " reconfiguring" : "", s.collisions ? " COLLISION" : "");
       if (positions && k % print_every == 0) {
         for (int id : spec.allIds()) {
           const Eigen::Vector3d p = swarm.position(id), e = p - swarm.target(id);
@@ -60,7 +65,8 @@ int main(int argc, char** argv) {
     }
     if (settle_s >= 0 && settled_n > 0)
       std::printf("after %.1f s: mean_err=%.3f max_err=%.3f\n", settle_s, settled_sum / settled_n, settled_max);
-    std::printf("max_err_after_takeoff=%.3f min_dist=%.2f min_clear=%.2f collisions=%d\n", max_err, min_d, min_c, collisions);
+    std::printf("max_err_after_takeoff=%.3f min_dist=%.2f min_clear=%.2f collisions=%d reconfiguring_ticks=%lld min_span=%.2f\n",
+                max_err, min_d, min_c, collisions, static_cast<long long>(reconfiguring_ticks), min_span);
   } catch (const std::exception& e) {
     std::cerr << "swarm-tune: " << e.what() << "\n";
     return 2;
