@@ -79,17 +79,17 @@ TEST(ShippedWorlds, OneSideHasObstaclesOnTheLeftOnly) {
 
 TEST(ShippedWorlds, OneSideTwiceHasALeftThenARightObstacle) {
   const World world = buildShipped("one_side_twice.yaml");
-  expectSides(sidesBetween(world, 0, 20), true, false);
-  expectSides(sidesBetween(world, 20, 60), false, true);
+  expectSides(sidesBetween(world, 0, 23), true, false);
+  expectSides(sidesBetween(world, 23, 60), false, true);
 }
 
 TEST(ShippedWorlds, BothSidesNarrowsTheCorridorBelowTheFormationWidth) {
   const World world = buildShipped("both_sides.yaml");
-  expectSides(sidesBetween(world, 0, 16), true, false);
-  const Sides both = sidesBetween(world, 20, 32);
+  expectSides(sidesBetween(world, 0, 25), true, false);
+  const Sides both = sidesBetween(world, 34, 46);
   expectSides(both, true, true);
-  // A 3 m wide shape of 0.78 m drones kept 0.3 m off walls needs 4.4 m.
-  EXPECT_LT(both.left_inner_y - both.right_inner_y, 4.4) << "the 3 m wide shape must contract";
+  // A 3 m wide shape of 0.78 m drones kept 0.6 m off walls needs 4.98 m.
+  EXPECT_LT(both.left_inner_y - both.right_inner_y, 4.98) << "the 3 m wide shape must contract";
   EXPECT_GT(both.left_inner_y - both.right_inner_y, 3.0) << "but a contracted one fits";
 }
 
