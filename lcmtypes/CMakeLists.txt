@@ -1,7 +1,27 @@
 # Message definitions -> C++ headers (always) and a Java jar for lcm-spy
 # (when a JDK is present). LCM 1.3.1 ships no CMake package, so lcm-gen is
 # driven by hand (see ../shared/PLATFORM-NOTES.md).
-find_program(LCM_GEN lcm-gen REQUIRED)
+#
+# LCM's tools come from the LCM the project links (pkg-config's prefix), never
+# from PATH: `pip install lcm` puts LCM 1.5's own lcm-gen and lcm-logger first
+# on PATH, and a logger that is not linked to this liblcm cannot take the
+# queue shim (tools/launch/lcm_queue_shim.c). The resolved paths are compiled
+# into the programs that run them (bridge/lcm_tools.hpp).
+pkg_get_variable(SWARM_LCM_PREFIX lcm prefix)
+foreach(tool lcm-gen lcm-logger lcm-logplayer)
+  string(TOUPPER ${tool} var)
+  string(REPLACE "-" "_" var "SWARM_${var}")
+  find_program(${var} ${tool} PATHS ${SWARM_LCM_PREFIX}/bin NO_DEFAULT_PATH)
+  if(NOT ${var})
+    message(FATAL_ERROR "${tool} not found in ${SWARM_LCM_PREFIX}/bin, the bin folder of the LCM this project "
+                        "builds against (pkg-config lcm, version ${LCM_VERSION}); install liblcm-bin")
+  endif()
+endforeach()
+# The liblcm the project links: the recorder must load this same file.
+list(GET LCM_LINK_LIBRARIES 0 SWARM_LIBLCM)
+message(STATUS "LCM ${LCM_VERSION} tools: ${SWARM_LCM_LOGGER}, ${SWARM_LCM_LOGPLAYER}, ${SWARM_LCM_GEN}; "
+               "library ${SWARM_LIBLCM}")
+set(LCM_GEN ${SWARM_LCM_GEN})
 file(GLOB SWARM_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 
 set(SWARM_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpp)
@@ -46,5 +66,12 @@ if(Java_JAVAC_EXECUTABLE AND Java_JAR_EXECUTABLE AND LCM_JAR)
 else()
   message(STATUS "No JDK or lcm.jar: skipping the lcm-spy type jar")
 endif()
+
+# swarm_lcm_tools: the header with those paths, for every program and test
+# that runs an LCM tool.
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/bridge/lcm_tools.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/bridge/lcm_tools.hpp
+               @ONLY)
+add_library(swarm_lcm_tools INTERFACE)
+target_include_directories(swarm_lcm_tools INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 add_subdirectory(bridge)

@@ -29,7 +29,7 @@ endforeach()
 # The replay runs as one test inside its own network namespace, so its
 # multicast traffic cannot leave the machine or meet a parallel test's.
 add_executable(report_replay_test report_replay_test.cpp)
-target_link_libraries(report_replay_test PRIVATE report_test_support GTest::gtest GTest::gtest_main)
+target_link_libraries(report_replay_test PRIVATE report_test_support swarm_lcm_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(report_replay_test PRIVATE SWARM_REPORT_BIN="$<TARGET_FILE:swarm-report>")
 add_dependencies(report_replay_test swarm-report)
 add_test(NAME report_replay_netns

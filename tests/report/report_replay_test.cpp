@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "bridge/lcm_tools.hpp"
 #include "synthetic_run.hpp"
 #include "test_process.hpp"
 
@@ -82,7 +83,7 @@ class Replay : public ::testing::Test {
     EXPECT_GT(listener, 0);
     EXPECT_TRUE(waitForText(*dir_ / (name + ".err"), "listening on", 10)) << readFile(*dir_ / (name + ".err"));
     const auto t0 = std::chrono::steady_clock::now();
-    const int play_rc = runProcess({"lcm-logplayer", "-l", kPlayUrl, "-s", speed, *dir_ / "run.lcmlog"},
+    const int play_rc = runProcess({swarm::bridge::lcm_tools::kLogPlayer, "-l", kPlayUrl, "-s", speed, *dir_ / "run.lcmlog"},
                                    *dir_ / (name + "_play.out"), *dir_ / (name + "_play.err"), 30);
     play_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     EXPECT_EQ(play_rc, 0) << "lcm-logplayer: " << readFile(*dir_ / (name + "_play.err"));

@@ -30,6 +30,7 @@
 
 #include "bridge/bus.hpp"
 #include "bridge/channels.hpp"
+#include "bridge/lcm_tools.hpp"
 #include "bridge/runtime.hpp"
 #include "log_drain.hpp"
 #include "log_reader.hpp"
@@ -125,10 +126,13 @@ int doMain(int argc, char** argv) {
   }
   // The stock logger with the launcher's queue shim (tools/launch/lcm_queue_shim.c): the
   // replay runs as fast as the agent answers, and LCM's 30-message queue dropped bursts.
+  // The logger is the one of the LCM the build links (resolved at configure
+  // time: bridge/lcm_tools.hpp), never whatever lcm-logger PATH offers: the
+  // shim only reaches a logger that loads that liblcm.
   const std::string shim = self_dir + "/libswarm_lcm_queue_shim.so";
-  if (fs::exists(shim)) setenv("LD_PRELOAD", shim.c_str(), 1);
-  else std::cerr << "swarm-replay-agent: no " << shim << ": the logger may drop bursts\n";
-  const pid_t logger = spawn({"lcm-logger", "-q", "--lcm-url=" + url, out_log}, out_dir + "/logger.log");
+  if (!fs::exists(shim)) throw std::runtime_error("no " + shim + " (build swarm_lcm_queue_shim): the logger would drop bursts");
+  setenv("LD_PRELOAD", shim.c_str(), 1);
+  const pid_t logger = spawn({swarm::bridge::lcm_tools::kLogger, "-q", "--lcm-url=" + url, out_log}, out_dir + "/logger.log");
   unsetenv("LD_PRELOAD");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const pid_t agent = spawn({agent_bin, "--scenario", scenario, "--formation", formation, "--id", std::to_string(id),

@@ -1,0 +1,86 @@
+#include "recorder_check.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace swarm::launch {
+namespace {
+
+std::string realPath(const std::string& p) {
+  std::error_code ec;
+  const fs::path r = fs::canonical(p, ec);
+  return ec ? std::string() : r.string();
+}
+
+// Output of the dynamic linker's trace of `exe` ("" when it cannot run).
+std::string traceLoadedObjects(const std::string& exe) {
+  int fds[2];
+  if (pipe(fds) != 0) return "";
+  const pid_t pid = fork();
+  if (pid < 0) return "";
+  if (pid == 0) {
+    dup2(fds[1], 1);
+    dup2(fds[1], 2);
+    close(fds[0]);
+    close(fds[1]);
+    setenv("LD_TRACE_LOADED_OBJECTS", "1", 1);
+    unsetenv("LD_PRELOAD");
+    execl(exe.c_str(), exe.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  std::string out;
+  std::array<char, 4096> buf;
+  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;) out.append(buf.data(), static_cast<size_t>(n));
+  close(fds[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return out;
+}
+
+}  // namespace
+
+RecorderCheck checkRecorder(const std::string& recorder, const std::string& liblcm, const std::string& shim) {
+  RecorderCheck c;
+  if (recorder.empty() || recorder[0] != '/') {
+    c.problem = "recorder '" + recorder + "' is not an absolute path (LCM's tools are never taken from PATH)";
+    return c;
+  }
+  if (access(recorder.c_str(), X_OK) != 0) {
+    c.problem = "recorder " + recorder + " is missing or not executable (install liblcm-bin, or reconfigure the build)";
+    return c;
+  }
+  if (!fs::exists(shim)) {
+    c.problem = "queue shim " + shim + " is missing (build the target swarm_lcm_queue_shim): without it the recorder "
+                "keeps LCM's 30-message queues and drops bursts";
+    return c;
+  }
+  const std::string want = realPath(liblcm);
+  std::istringstream lines(traceLoadedObjects(recorder));
+  for (std::string line; std::getline(lines, line);) {
+    // "\tliblcm.so.1 => /lib/x86_64-linux-gnu/liblcm.so.1 (0x...)"
+    const auto name = line.find("liblcm.so");
+    const auto arrow = line.find("=> ");
+    if (name == std::string::npos || arrow == std::string::npos || name > arrow) continue;
+    const auto end = line.find(" (", arrow);
+    c.liblcm_loaded = realPath(line.substr(arrow + 3, end == std::string::npos ? std::string::npos : end - arrow - 3));
+    break;
+  }
+  if (c.liblcm_loaded.empty())
+    c.problem = "recorder " + recorder + " does not load " + liblcm +
+                " through the dynamic linker (a script, a static build or another LCM): the queue shim cannot "
+                "reach it and it would drop bursts from the log";
+  else if (c.liblcm_loaded != want)
+    c.problem = "recorder " + recorder + " loads " + c.liblcm_loaded + ", not " + want +
+                " (the liblcm the project and the queue shim link): the shim cannot reach it";
+  return c;
+}
+
+}  // namespace swarm::launch
