@@ -11,6 +11,7 @@
 
 #include "agent_node.hpp"
 #include "bridge/process_cli.hpp"
+#include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
 
 namespace {
@@ -24,6 +25,10 @@ int doMain(int argc, char** argv) {
   app.add_option("--id", id, "1-based agent id in the formation")->required();
   swarm::bridge::addRealtimeOptions(app, opt.realtime, "SCHED_FIFO priority");
   app.add_flag("--verbose", opt.verbose, "print the role and a summary");
+  std::string publish_report;
+  app.add_option("--publish-report", publish_report,
+                 "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "
+                 "(the launcher audits the log with it)");
   CLI11_PARSE(app, argc, argv);
 
   swarm::bridge::installStopHandlers();
@@ -35,6 +40,7 @@ int doMain(int argc, char** argv) {
   // back, so each of 100 agent processes holds only what its loop uses.
   malloc_trim(0);
   const int rc = node.run();
+  swarm::bridge::writePublishReport(publish_report, "agent-" + std::to_string(id), node.bus());
   // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
   // wake-up pipe before unsubscribing its internal channel and prints a
   // spurious "Bad file descriptor". The kernel closes the sockets.

@@ -53,6 +53,8 @@ class AgentNode {
   /// Runs until the simulator ends the run (0), a signal (130) or the
   /// simulator is gone for sim_lost_exit_s (3).
   int run();
+  /// The process's bus (its per-channel publish counts for the exit report).
+  const bridge::Bus& bus() const { return *bus_; }
 
  private:
   // The last few poses of one neighbour: lockstep uses exactly tick k-1 even

@@ -12,6 +12,7 @@
 #include <iostream>
 
 #include "bridge/process_cli.hpp"
+#include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
 #include "sim_node.hpp"
 
@@ -26,6 +27,10 @@ int doMain(int argc, char** argv) {
   swarm::bridge::addRealtimeOptions(app, opt.realtime,
                                     "SCHED_FIFO priority (above the agents' so the 1 kHz physics is never preempted by them)");
   app.add_flag("--verbose", opt.verbose, "print every rejected command and event");
+  std::string publish_report;
+  app.add_option("--publish-report", publish_report,
+                 "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "
+                 "(the launcher audits the log with it)");
   CLI11_PARSE(app, argc, argv);
 
   swarm::bridge::installStopHandlers();
@@ -34,6 +39,7 @@ int doMain(int argc, char** argv) {
   swarm::sim::SimNode node(spec, opt);
   malloc_trim(0);  // return the heap that setup (world, formation) freed
   const int rc = node.run();
+  swarm::bridge::writePublishReport(publish_report, "sim", node.bus());
   // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
   // wake-up pipe before unsubscribing its internal channel and prints a
   // spurious "Bad file descriptor". The kernel closes the sockets.

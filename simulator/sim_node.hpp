@@ -43,6 +43,8 @@ class SimNode {
   /// Runs the whole scenario. Returns the process exit code (0: completed,
   /// 130: stopped by a signal).
   int run();
+  /// The process's bus (its per-channel publish counts for the exit report).
+  const bridge::Bus& bus() const { return *bus_; }
 
  private:
   struct AgentTrack {

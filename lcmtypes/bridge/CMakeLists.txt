@@ -7,6 +7,8 @@ target_include_directories(swarm_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # queues, optional HMAC signing, the direct receive path) and the process
 # runtime (clocks, signals, real-time scheduling). The pure cores never link this.
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
-add_library(swarm_bridge bus.cpp auth.cpp runtime.cpp payload_guard.cpp message_checks.cpp udpm_receiver.cpp)
+add_library(swarm_bridge bus.cpp auth.cpp runtime.cpp payload_guard.cpp message_checks.cpp udpm_receiver.cpp
+                         publish_report.cpp)
 target_include_directories(swarm_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swarm_bridge PUBLIC swarm_wire swarm_lcmtypes PkgConfig::LCM PkgConfig::SODIUM Threads::Threads)
+target_link_libraries(swarm_bridge PUBLIC swarm_wire swarm_lcmtypes PkgConfig::LCM PkgConfig::SODIUM Threads::Threads
+                      PRIVATE nlohmann_json::nlohmann_json)

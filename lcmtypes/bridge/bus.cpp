@@ -114,11 +114,14 @@ bool Bus::publishBytes(const std::string& channel, const void* data, size_t size
   } else {
     status = lcm_.publish(channel, data, static_cast<unsigned>(size));
   }
+  ChannelPublishCount& per = per_channel_[channel];
   if (status != 0) {
     ++counters_.publish_failed;
+    ++per.failed;
     return false;
   }
   ++counters_.sent;
+  ++per.sent;
   return true;
 }
 

@@ -50,6 +50,12 @@ struct BusCounters {
   int64_t rejectedTotal() const { return decode_failed + rejected + auth_failed; }
 };
 
+/// What one channel's publishes came to (Bus::publishedPerChannel).
+struct ChannelPublishCount {
+  int64_t sent = 0;    // handed to LCM successfully
+  int64_t failed = 0;  // encode or LCM publish failed (never on the wire)
+};
+
 /// Receive metadata handed to handlers.
 struct RxInfo {
   const std::string& channel;
@@ -115,6 +121,9 @@ class Bus {
   int drain();
 
   const BusCounters& counters() const { return counters_; }
+  /// Every channel this Bus published on, with its counts (the run's audit
+  /// compares them with the log: publish_report.hpp).
+  const std::map<std::string, ChannelPublishCount>& publishedPerChannel() const { return per_channel_; }
   BusCounters& mutableCounters() { return counters_; }
   lcm::LCM& lcm() { return lcm_; }
   /// The direct path's socket counters (nullptr on LCM's path).
@@ -142,6 +151,7 @@ class Bus {
   std::string url_;
   lcm::LCM lcm_;
   BusCounters counters_;
+  std::map<std::string, ChannelPublishCount> per_channel_;
   std::vector<std::unique_ptr<Handler>> handlers_;
   std::vector<lcm::Subscription*> subscriptions_;  // on LCM's path
   std::unique_ptr<UdpmReceiver> direct_;
@@ -201,6 +211,7 @@ bool Bus::publish(const std::string& channel, const Msg& msg) {
   scratch_.resize(static_cast<size_t>(size));
   if (msg.encode(scratch_.data(), 0, size) != size) {
     ++counters_.publish_failed;
+    ++per_channel_[channel].failed;
     return false;
   }
   return publishBytes(channel, scratch_.data(), scratch_.size());

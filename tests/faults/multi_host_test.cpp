@@ -39,7 +39,9 @@ TEST_F(MultiHost, ThreeHostsFlyPartitionAndHeal) {
   const std::string dir = freshDir("fault_multi_host"), url = lcmUrl(1);
   row_["lcm_url"] = url;
   const pid_t launcher = startLaunch({source(kScenario), "--mode", "realtime", "--duration", fmt(kDuration_s, 0),
-                                      "--lcm-url", url, "--hosts", std::to_string(kHosts), "--quiet"},
+                                      "--lcm-url", url, "--hosts", std::to_string(kHosts), "--quiet",
+                                      // the cut host's messages never reach the logger: incomplete by design
+                                      "--allow-incomplete-log"},
                                      dir, dir + ".launch.txt");
   SimClock clock(url);
   ASSERT_GT(waitForProcess(dir, "agent-7", 60.0), 0);

@@ -71,6 +71,14 @@ TEST_F(NothingLost, LoggerHoldsEveryPublishedMessage) {
                                   << log.unattributed;
   EXPECT_TRUE(a.complete());
 
+  // The launcher's own audit (exit reports per channel, tools/logio/
+  // channel_audit.hpp) agrees: complete, and its published total is the
+  // statuses' msgs_sent total counted another way.
+  const nlohmann::json la = readJson(dir + "/log_audit.json");
+  EXPECT_EQ(la["status"], "complete") << la.dump(1).substr(0, 4000);
+  EXPECT_EQ(la["published"].get<int64_t>(), a.reported);
+  EXPECT_EQ(la["logged"].get<int64_t>(), a.logged);
+
   // Safety and the report's counters from the run; its formation error is
   // left out of the row (a 6 s grid flight has not formed yet: not the point).
   if (fs::exists(dir + "/metrics.json")) {

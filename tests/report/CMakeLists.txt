@@ -14,6 +14,9 @@ swarm_add_gtest(NAME report_metrics_test
           obstacle_footprint_test.cpp plot_outputs_test.cpp
   LIBS swarm_report report_test_support)
 
+# The launcher's per-channel log audit against logs with known losses.
+swarm_add_gtest(NAME channel_audit_test SOURCES channel_audit_test.cpp LIBS swarm_logio nlohmann_json::nlohmann_json)
+
 # Tests that run the binary find it through a compiled-in absolute path.
 foreach(t report_cli_test report_bad_input_test)
   if(t STREQUAL report_cli_test)

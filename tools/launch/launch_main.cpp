@@ -1,12 +1,17 @@
 // swarm-launch: runs one scenario end to end.
 //
 // Validates the scenario (and the formation, world and airframe it names)
-// before anything starts, then starts the stock lcm-logger (DIR/swarm.lcmlog),
+// and the recorder (the lcm-logger of the LCM the project was built against,
+// resolved at configure time, never from PATH: recorder_check.hpp) before
+// anything starts, then starts that lcm-logger (DIR/swarm.lcmlog),
 // the simulator and one process per agent; waits for the simulator to end the
 // run; reports and (by default) restarts an agent that dies; stops everything
 // cleanly on completion, Ctrl-C or SIGTERM (no orphans: every child dies with
-// the launcher, see supervisor.hpp); then writes DIR/metrics.json, CSV series
-// and plots (swarm-report) and, with --render, images (swarm-render).
+// the launcher, see supervisor.hpp); audits the log on every channel against
+// what each process reports having published at its exit (DIR/published/
+// *.json -> DIR/log_audit.json, folded into DIR/metrics.json as "log_audit");
+// then writes DIR/metrics.json, CSV series and plots (swarm-report) and, with
+// --render, images (swarm-render).
 //
 // Multi-host runs: --hosts K places agent i in the network namespace
 // <host-prefix>((i-1) mod K) (made beforehand, e.g. tools/netfault/netns.sh lan),
@@ -18,7 +23,9 @@
 //
 // Exit codes: 0 run completed; 1 usage; 2 invalid scenario; 3 simulator died;
 // 4 run ended because an agent died (scenario asked for it); 5 logger failed;
-// 6 report failed; 130 interrupted.
+// 6 report failed; 7 the log is incomplete (a message a process published is
+// missing from it; --allow-incomplete-log for runs that drop on purpose);
+// 130 interrupted.
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -32,10 +39,13 @@
 #include <thread>
 
 #include "bridge/channels.hpp"
+#include "bridge/lcm_tools.hpp"
 #include "bridge/runtime.hpp"
+#include "channel_audit.hpp"
 #include "formation/formation_writer.hpp"
 #include "log_drain.hpp"
 #include "logger_warmup.hpp"
+#include "recorder_check.hpp"
 #include "run_validation.hpp"
 #include "supervisor.hpp"
 
@@ -61,6 +71,8 @@ struct Options {
   bool end_on_agent_death = false;
   bool no_report = false;
   int logger_nice = 5;
+  std::string recorder = swarm::bridge::lcm_tools::kLogger;
+  bool allow_incomplete_log = false;
   bool quiet = false;
   std::string bin_dir;
   std::vector<std::string> sim_args, agent_args;
@@ -91,14 +103,15 @@ std::string nowStamp() {
 class EventLog {
  public:
   EventLog(const std::string& path, bool quiet) : out_(path, std::ios::app), quiet_(quiet) {}
-  void note(const std::string& kind, const std::string& text, const nlohmann::json& extra = {}) {
+  /// Records an event; echoes it on stderr unless quiet and only "info", or `echo` is false.
+  void note(const std::string& kind, const std::string& text, const nlohmann::json& extra = {}, bool echo = true) {
     nlohmann::json j = extra.is_null() ? nlohmann::json::object() : extra;
     j["wall_utime"] = swarm::bridge::wallNowUs();
     j["kind"] = kind;
     j["text"] = text;
     out_ << j.dump() << "\n";
     out_.flush();
-    if (!quiet_ || kind != "info") std::cerr << "swarm-launch: " << text << "\n";
+    if (echo && (!quiet_ || kind != "info")) std::cerr << "swarm-launch: " << text << "\n";
   }
 
  private:
@@ -153,6 +166,23 @@ int runReport(const Options& o, const std::string& bin, EventLog& ev) {
   return 0;
 }
 
+/// Folds the log audit into metrics.json (written by swarm-report) so every
+/// table made from the run sees whether its log was complete.
+void foldAuditIntoMetrics(const std::string& dir, const nlohmann::json& audit) {
+  const std::string path = dir + "/metrics.json";
+  std::ifstream in(path);
+  if (!in) return;
+  nlohmann::json m;
+  try {
+    in >> m;
+  } catch (...) {
+    return;
+  }
+  m["log_audit"] = audit;
+  std::ofstream(path + ".tmp") << m.dump(2) << "\n";
+  fs::rename(path + ".tmp", path);
+}
+
 void printSummary(const std::string& dir) {
   std::ifstream in(dir + "/metrics.json");
   if (!in) return;
@@ -193,6 +223,13 @@ int doMain(int argc, char** argv) {
                  "niceness of lcm-logger (default 5: it yields to the simulator and agents, and catches up in "
                  "batches; negative values need privilege)")
       ->check(CLI::Range(-20, 19));
+  app.add_option("--recorder", o.recorder,
+                 "absolute path of the lcm-logger to record with (default: the one of the LCM the build links, " +
+                     std::string(swarm::bridge::lcm_tools::kLogger) +
+                     "); it must load that liblcm, or the launch stops before any process starts");
+  app.add_flag("--allow-incomplete-log", o.allow_incomplete_log,
+               "exit 0 even when the log misses published messages (runs that drop packets on purpose); the run "
+               "is still reported incomplete");
   app.add_flag("--quiet", o.quiet, "print only problems and the summary");
   app.add_option("--bin-dir", o.bin_dir, "where swarm-sim, swarm-agent, ... are (default: next to swarm-launch)");
   app.add_option("--sim-arg", o.sim_args, "extra argument for swarm-sim (repeatable)");
@@ -217,16 +254,33 @@ int doMain(int argc, char** argv) {
     return 2;
   }
   if (o.restart_delay_s) plan.restart_delay_s = *o.restart_delay_s;
+  // The recorder must be able to take the queue shim, or the log drops
+  // bursts: refuse before anything starts.
+  const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
+  const swarm::launch::RecorderCheck recorder =
+      swarm::launch::checkRecorder(o.recorder, swarm::bridge::lcm_tools::kLibrary, shim);
+  if (!recorder.problem.empty()) {
+    std::cerr << "swarm-launch: cannot record the run: " << recorder.problem << "\n";
+    return 5;
+  }
   if (o.out_dir.empty()) o.out_dir = "runs/" + plan.name + "-" + nowStamp();
   fs::remove_all(o.out_dir + "/logs");  // one run's process logs, not appended to the last one's
   fs::create_directories(o.out_dir + "/logs");
-  for (const char* f : {"swarm.lcmlog", "metrics.json", "launch_events.jsonl", "processes.json"})
+  for (const char* f : {"swarm.lcmlog", "metrics.json", "launch_events.jsonl", "processes.json", "log_audit.json"})
     fs::remove(o.out_dir + "/" + f);
+  const std::string reports_dir = fs::absolute(o.out_dir + "/published").string();
+  fs::remove_all(reports_dir);
+  fs::create_directories(reports_dir);
   EventLog ev(o.out_dir + "/launch_events.jsonl", o.quiet);
   const bool restart = !(o.no_restart || o.end_on_agent_death) && plan.restart_dead_agents;
   ev.note("info", "scenario " + plan.name + ": " + std::to_string(plan.agent_ids.size()) + " agents (" +
                       std::to_string(plan.physical) + " physical), " + plan.mode + ", " +
                       std::to_string(plan.duration_s) + " s, url " + plan.lcm_url + ", out " + o.out_dir);
+  ev.note("recorder",
+          std::string("recorder ") + o.recorder + " (LCM " + swarm::bridge::lcm_tools::kVersion + ", loads " +
+              recorder.liblcm_loaded + ", queue shim " + shim + ")",
+          {{"recorder", o.recorder}, {"lcm_version", swarm::bridge::lcm_tools::kVersion},
+           {"liblcm", recorder.liblcm_loaded}, {"queue_shim", shim}});
 
   // 2. Common arguments so every process loads the same scenario, and the
   // formation with the stress designed once here (a large formation takes
@@ -257,13 +311,11 @@ int doMain(int argc, char** argv) {
     // log across channels (6,372 messages behind their tick in a 150 s
     // lockstep run). Measured in docs/PERFORMANCE.md ("The recorder's priority").
     ChildSpec logger{"logger",
-                     {"lcm-logger", "-q", "--lcm-url=" + plan.lcm_url, o.out_dir + "/swarm.lcmlog"},
+                     {o.recorder, "-q", "--lcm-url=" + plan.lcm_url, o.out_dir + "/swarm.lcmlog"},
                      o.out_dir + "/logs/logger.log",
                      2 /*SIGINT: lcm-logger flushes and closes the log*/,
                      o.logger_nice};
-    const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
-    if (fs::exists(shim)) logger.env.emplace_back("LD_PRELOAD", shim);
-    else ev.note("warning", "no " + shim + ": lcm-logger keeps LCM's 30-message queue and may drop bursts");
+    logger.env.emplace_back("LD_PRELOAD", shim);
     sup.start(logger);
   } catch (const std::exception& e) {
     ev.note("error", e.what());
@@ -291,9 +343,21 @@ int doMain(int argc, char** argv) {
                            "; the first message on each port may be missing from the log");
   }
 
+  // Every process writes what it published per channel when it exits; each
+  // start of an agent its own file, so a restart does not overwrite one.
+  std::vector<swarm::logio::ExpectedReport> reports;
+  auto reportFor = [&](const std::string& process) {
+    int n = 1;
+    for (const auto& r : reports) n += r.process == process;
+    const std::string path = reports_dir + "/" + process + "-" + std::to_string(n) + ".json";
+    reports.push_back({process, path});
+    return path;
+  };
   auto agentSpec = [&](int id) {
     std::vector<std::string> a{bin + "/swarm-agent", "--id", std::to_string(id)};
     a.insert(a.end(), common.begin(), common.end());
+    a.push_back("--publish-report");
+    a.push_back(reportFor("agent-" + std::to_string(id)));
     a.insert(a.end(), o.agent_args.begin(), o.agent_args.end());
     ChildSpec c{"agent-" + std::to_string(id), a, o.out_dir + "/logs/agent-" + std::to_string(id) + ".log"};
     c.netns = hostOf(o, id);
@@ -303,6 +367,8 @@ int doMain(int argc, char** argv) {
   sim_argv.insert(sim_argv.end(), common.begin(), common.end());
   sim_argv.push_back("--out");
   sim_argv.push_back(o.out_dir);
+  sim_argv.push_back("--publish-report");
+  sim_argv.push_back(reportFor("sim"));
   sim_argv.insert(sim_argv.end(), o.sim_args.begin(), o.sim_args.end());
   if (o.hosts > 0 || !o.sim_netns.empty()) {
     nlohmann::json where = nlohmann::json::object();
@@ -429,19 +495,36 @@ int doMain(int argc, char** argv) {
   // 5. The logger lags behind a fast lockstep run: let it write what it has
   // received before it is stopped (log_drain.hpp). After Ctrl-C, briefly.
   const bool asked_to_stop = rc == 130;
+  bool recorder_lagging = false;
   if (sup.running("logger") &&
-      !swarm::logio::waitForLogToSettle(o.out_dir + "/swarm.lcmlog", 0.5, asked_to_stop ? 3.0 : 60.0))
+      !swarm::logio::waitForLogToSettle(o.out_dir + "/swarm.lcmlog", 0.5, asked_to_stop ? 3.0 : 60.0)) {
+    recorder_lagging = true;
     ev.note("warning", "lcm-logger was still writing when it was stopped: the log may miss the run's last messages");
+  }
   for (const ExitInfo& e : sup.stopAll(3.0, {"logger"}))
     if (e.name != "logger" && (e.signaled && e.code != 15 && e.code != 2)) ev.note("warning", "at shutdown: " + e.describe());
   fs::remove(processes);
+
+  // 6. The audit: every channel's published count against the log.
+  swarm::logio::ChannelAudit audit = swarm::logio::auditChannels(o.out_dir + "/swarm.lcmlog", reports);
+  audit.recorder_still_writing = recorder_lagging;
+  const nlohmann::json audit_json = audit.toJson();
+  std::ofstream(o.out_dir + "/log_audit.json") << audit_json.dump(2) << "\n";
+  ev.note(audit.complete() ? "info" : "log_incomplete", audit.summary(),
+          {{"status", audit.status()}, {"missing", audit.missing}, {"published", audit.published},
+           {"logged", audit.logged}},
+          /*echo=*/false);  // printed on stdout below, quiet or not
 
   // After Ctrl-C the log is kept but no report is made: the user asked to stop.
   const bool interrupted = rc == 130;
   if (interrupted) std::cerr << "swarm-launch: interrupted; the log so far is " << o.out_dir << "/swarm.lcmlog\n";
   const int rep = interrupted ? 0 : runReport(o, bin, ev);
+  foldAuditIntoMetrics(o.out_dir, audit_json);
   if (!interrupted && rep == 0 && !o.quiet) printSummary(o.out_dir);
+  // Always said, quiet or not: a run whose log is incomplete is not a result.
+  std::cout << (audit.complete() ? "" : "run incomplete: ") << audit.summary() << "\n";
   if (rc == 0 && rep != 0) rc = 6;
+  if (rc == 0 && !audit.complete() && !o.allow_incomplete_log) rc = 7;
   return rc;
 }
 

@@ -1,0 +1,23 @@
+// A process's account of what it published, written when it exits (also when
+// stopped by SIGINT/SIGTERM), so the launcher can audit the run's log on
+// every channel (tools/logio/channel_audit.hpp). A file, not a message: the
+// count must not depend on the log it is checked against.
+//
+// Format (JSON): {"process": "agent-3", "pid": 1234,
+//   "channels": {"SWARM_POSE_3": {"sent": 1500, "failed": 0}, ...}}
+// Every publish goes through the Bus, so the counts are exact whenever the
+// file exists; a process that was killed or crashed leaves none.
+#pragma once
+
+#include <string>
+
+#include "bridge/bus.hpp"
+
+namespace swarm::bridge {
+
+/// Writes the report of `bus` to `path` (atomically: a temporary file, then
+/// rename, so a reader never sees half a report). Does nothing for an empty
+/// path. Returns false (and says why on stderr) when the file cannot be written.
+bool writePublishReport(const std::string& path, const std::string& process, const Bus& bus);
+
+}  // namespace swarm::bridge

@@ -1,0 +1,193 @@
+#include "channel_audit.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unordered_set>
+
+#include "bridge/channels.hpp"
+#include "log_reader.hpp"
+#include "run_decoder.hpp"
+
+namespace swarm::logio {
+namespace {
+
+bool simOwned(const std::string& kind) {
+  return kind == "SENSE" || kind == "TICK" || kind == "EVENT" || kind == "SIM_STATUS" || kind == "RUN_INFO";
+}
+
+// Whether `process` ("sim", "agent-3") owns `channel` (see the header).
+bool owns(const std::string& process, const std::string& channel) {
+  const std::string kind = bridge::channelKind(channel);
+  if (process == "sim") return simOwned(kind);
+  if (process.rfind("agent-", 0) != 0 || simOwned(kind)) return false;
+  if (kind == "AFFINE") return true;
+  const auto id = bridge::channelId(channel);
+  return id && process == "agent-" + std::to_string(*id);
+}
+
+// Per sequence key: numbers seen and the highest so far.
+struct SeqState {
+  std::unordered_set<int64_t> seen;
+  int64_t highest = INT64_MIN;
+};
+
+std::string fmtCount(int64_t n) { return std::to_string(n); }
+
+}  // namespace
+
+ChannelAudit auditChannels(const std::string& log_path, const std::vector<ExpectedReport>& expected) {
+  ChannelAudit a;
+  std::map<std::string, int> starts;  // process -> reports expected (a restarted agent has several)
+  std::set<std::string> silent;       // processes with at least one missing report
+  for (const ExpectedReport& e : expected) {
+    const int start = ++starts[e.process];
+    if (!std::filesystem::exists(e.path)) {
+      a.unreported.push_back(e.process + " (start " + std::to_string(start) + ")");
+      silent.insert(e.process);
+      continue;
+    }
+    try {
+      std::ifstream in(e.path);
+      nlohmann::json j;
+      in >> j;
+      for (const auto& [ch, n] : j.at("channels").items()) {
+        ChannelTally& t = a.channels[ch];
+        t.published += n.at("sent").get<int64_t>();
+        t.publish_failed += n.at("failed").get<int64_t>();
+      }
+    } catch (const std::exception& ex) {
+      a.report_errors.push_back(e.path + ": " + ex.what());
+    }
+  }
+
+  // Sequences restart with a restarted process: duplicate/late are only
+  // meaningful for channels whose owner ran once.
+  std::set<std::string> restarted;
+  for (const auto& [p, n] : starts)
+    if (n > 1) restarted.insert(p);
+
+  std::map<std::string, SeqState> seqs;
+  std::string channel;
+  auto sequence = [&](const std::string& key, int64_t seq) {
+    ChannelTally& t = a.channels[channel];
+    t.sequenced = true;
+    SeqState& s = seqs[key];
+    if (!s.seen.insert(seq).second) ++t.duplicate;
+    else if (seq < s.highest) ++t.late;
+    s.highest = std::max(s.highest, seq);
+  };
+  RunDecoder dec;
+  dec.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { sequence(channel, m.seq); };
+  dec.on_command = [&](const swarmmsg::command_t& m, int64_t) { sequence(channel, m.seq); };
+  dec.on_affine = [&](const swarmmsg::affine_t& m, int64_t) { sequence(channel + "/" + std::to_string(m.source_id), m.seq); };
+  dec.on_sense = [&](const swarmmsg::drone_sense_t& m, int64_t) { sequence(channel, m.tick); };
+  dec.on_tick = [&](const swarmmsg::sim_tick_t& m, int64_t) { sequence(channel, m.tick); };
+  try {
+    LogReader reader(log_path);
+    LogEvent ev;
+    while (reader.next(ev)) {
+      if (bridge::channelKind(ev.channel).empty()) {
+        ++a.other_messages;
+        continue;
+      }
+      channel = ev.channel;
+      ++a.channels[channel].logged;
+      dec.feed(ev.channel, ev.data.data(), ev.data.size(), ev.log_utime);
+    }
+    a.log_damage = reader.damageReport();
+  } catch (const std::exception& ex) {
+    a.log_error = ex.what();
+  }
+
+  for (auto& [ch, t] : a.channels) {
+    for (const std::string& p : silent)
+      if (owns(p, ch)) t.verified = false;
+    bool seq_restarted = false;
+    for (const std::string& p : restarted) seq_restarted |= owns(p, ch);
+    if (seq_restarted) {
+      t.sequenced = false;
+      t.duplicate = t.late = 0;
+    }
+    if (!t.verified) {
+      ++a.unverified_channels;
+      continue;
+    }
+    a.published += t.published;
+    a.publish_failed += t.publish_failed;
+    a.logged += t.logged;
+    a.missing += t.missing();
+    a.duplicate += t.duplicate;
+    a.late += t.late;
+    a.unexpected += t.unexpected();
+  }
+  return a;
+}
+
+std::string ChannelAudit::status() const {
+  if (!complete()) return "incomplete";
+  if (unverified_channels > 0) return "complete (" + std::to_string(unverified_channels) + " channels unverified)";
+  return "complete";
+}
+
+std::string ChannelAudit::summary() const {
+  std::string s = "log " + status() + ": ";
+  if (!log_error.empty()) return s + "cannot read it: " + log_error;
+  s += fmtCount(logged) + " logged of " + fmtCount(published) + " published on " +
+       fmtCount(static_cast<int64_t>(channels.size()) - unverified_channels) + " channels, " + fmtCount(missing) +
+       " missing, " + fmtCount(duplicate) + " duplicate, " + fmtCount(late) + " late";
+  if (publish_failed > 0) s += ", " + fmtCount(publish_failed) + " publishes failed in their process (never sent)";
+  if (unexpected > 0) s += ", " + fmtCount(unexpected) + " unexpected (not published by the run's processes)";
+  if (!unreported.empty()) {
+    s += "; no publish report from";
+    for (const auto& u : unreported) s += " " + u;
+  }
+  for (const auto& e : report_errors) s += "; unreadable report " + e;
+  if (!log_damage.empty()) s += "; damaged log: " + log_damage;
+  if (recorder_still_writing) s += "; the recorder was still writing when it was stopped";
+  if (missing > 0) {
+    std::vector<std::pair<int64_t, std::string>> worst;
+    for (const auto& [ch, t] : channels)
+      if (t.missing() > 0) worst.emplace_back(t.missing(), ch);
+    std::sort(worst.rbegin(), worst.rend());
+    s += "; most missing:";
+    for (size_t i = 0; i < worst.size() && i < 5; ++i) {
+      const ChannelTally& t = channels.at(worst[i].second);
+      s += " " + worst[i].second + " " + fmtCount(t.logged - t.duplicate) + "/" + fmtCount(t.published);
+    }
+  }
+  return s;
+}
+
+nlohmann::json ChannelAudit::toJson() const {
+  nlohmann::json per = nlohmann::json::object();
+  for (const auto& [ch, t] : channels) {
+    nlohmann::json c{{"published", t.published}, {"publish_failed", t.publish_failed}, {"logged", t.logged},
+                     {"verified", t.verified}};
+    c["missing"] = t.verified ? nlohmann::json(t.missing()) : nlohmann::json(nullptr);
+    c["duplicate"] = t.sequenced ? nlohmann::json(t.duplicate) : nlohmann::json(nullptr);
+    c["late"] = t.sequenced ? nlohmann::json(t.late) : nlohmann::json(nullptr);
+    c["unexpected"] = t.unexpected();
+    per[ch] = c;
+  }
+  return {{"status", status()},
+          {"complete", complete()},
+          {"published", published},
+          {"publish_failed", publish_failed},
+          {"logged", logged},
+          {"missing", missing},
+          {"duplicate", duplicate},
+          {"late", late},
+          {"unexpected", unexpected},
+          {"other_messages", other_messages},
+          {"unverified_channels", unverified_channels},
+          {"unreported_processes", unreported},
+          {"report_errors", report_errors},
+          {"log_damage", log_damage},
+          {"log_error", log_error},
+          {"recorder_still_writing", recorder_still_writing},
+          {"channels", per}};
+}
+
+}  // namespace swarm::logio
