@@ -43,7 +43,6 @@
 #include "bridge/runtime.hpp"
 #include "channel_audit.hpp"
 #include "formation/formation_writer.hpp"
-#include "log_drain.hpp"
 #include "logger_warmup.hpp"
 #include "recorder_check.hpp"
 #include "run_validation.hpp"
@@ -492,22 +491,30 @@ int doMain(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   }
-  // 5. The logger lags behind a fast lockstep run: let it write what it has
-  // received before it is stopped (log_drain.hpp). After Ctrl-C, briefly.
+  // 5. Every process but the logger stops first: each writes what it
+  // published (its report) as it exits. The logger lags behind a fast
+  // lockstep run: the audit waits until the log holds every published
+  // message (or stops growing: lost) before the logger is stopped, since
+  // SIGINT stops it at once, dropping what it had not written yet. After
+  // Ctrl-C, briefly.
   const bool asked_to_stop = rc == 130;
-  bool recorder_lagging = false;
-  if (sup.running("logger") &&
-      !swarm::logio::waitForLogToSettle(o.out_dir + "/swarm.lcmlog", 0.5, asked_to_stop ? 3.0 : 60.0)) {
-    recorder_lagging = true;
+  for (const ExitInfo& e : sup.stopAllBut(3.0, {"logger"}))
+    if (e.signaled && e.code != 15 && e.code != 2) ev.note("warning", "at shutdown: " + e.describe());
+  swarm::logio::ChannelAudit audit =
+      swarm::logio::auditWhenRecorded(o.out_dir + "/swarm.lcmlog", reports, 1.0, asked_to_stop ? 3.0 : 60.0);
+  if (audit.recorder_still_writing)
     ev.note("warning", "lcm-logger was still writing when it was stopped: the log may miss the run's last messages");
-  }
   for (const ExitInfo& e : sup.stopAll(3.0, {"logger"}))
     if (e.name != "logger" && (e.signaled && e.code != 15 && e.code != 2)) ev.note("warning", "at shutdown: " + e.describe());
   fs::remove(processes);
+  // The recorder may have written more between the audit and its stop.
+  if (!audit.complete()) {
+    const bool lagging = audit.recorder_still_writing;
+    audit = swarm::logio::auditChannels(o.out_dir + "/swarm.lcmlog", reports);
+    audit.recorder_still_writing = lagging && audit.missing > 0;
+  }
 
   // 6. The audit: every channel's published count against the log.
-  swarm::logio::ChannelAudit audit = swarm::logio::auditChannels(o.out_dir + "/swarm.lcmlog", reports);
-  audit.recorder_still_writing = recorder_lagging;
   const nlohmann::json audit_json = audit.toJson();
   std::ofstream(o.out_dir + "/log_audit.json") << audit_json.dump(2) << "\n";
   ev.note(audit.complete() ? "info" : "log_incomplete", audit.summary(),

@@ -152,13 +152,20 @@ std::optional<ExitInfo> Supervisor::stop(const std::string& name, double grace_s
 }
 
 std::vector<ExitInfo> Supervisor::stopAll(double grace_s, const std::vector<std::string>& last) {
+  std::vector<ExitInfo> out = stopAllBut(grace_s, last);
+  for (const auto& n : last)
+    if (auto e = stop(n, grace_s)) out.push_back(*e);
+  return out;
+}
+
+std::vector<ExitInfo> Supervisor::stopAllBut(double grace_s, const std::vector<std::string>& keep) {
   std::vector<ExitInfo> out;
-  // Signal every child that is not kept for last, then wait for them together.
+  // Signal every child that is not kept, then wait for them together.
   std::vector<std::string> first;
   for (const auto& kv : children_) {
-    bool is_last = false;
-    for (const auto& l : last) is_last |= (l == kv.first);
-    if (!is_last) first.push_back(kv.first);
+    bool kept = false;
+    for (const auto& l : keep) kept |= (l == kv.first);
+    if (!kept) first.push_back(kv.first);
   }
   for (const auto& n : first) kill(children_[n].pid, children_[n].spec.stop_signal);
   const int steps = static_cast<int>(grace_s * 100);
@@ -187,8 +194,6 @@ std::vector<ExitInfo> Supervisor::stopAll(double grace_s, const std::vector<std:
     out.push_back(decode(n, it->second.pid, status));
     children_.erase(it);
   }
-  for (const auto& n : last)
-    if (auto e = stop(n, grace_s)) out.push_back(*e);
   return out;
 }
 

@@ -49,6 +49,8 @@ class Supervisor {
   std::optional<ExitInfo> stop(const std::string& name, double grace_s);
   /// Stops every child (agents first, the simulator, the logger last).
   std::vector<ExitInfo> stopAll(double grace_s, const std::vector<std::string>& last = {});
+  /// Stops every child except `keep` (SIGTERM, then SIGKILL after grace_s).
+  std::vector<ExitInfo> stopAllBut(double grace_s, const std::vector<std::string>& keep);
   std::vector<std::string> names() const;
   std::map<std::string, pid_t> pids() const;
 

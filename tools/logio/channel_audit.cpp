@@ -1,9 +1,11 @@
 #include "channel_audit.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <thread>
 #include <unordered_set>
 
 #include "bridge/channels.hpp"
@@ -123,6 +125,32 @@ ChannelAudit auditChannels(const std::string& log_path, const std::vector<Expect
     a.unexpected += t.unexpected();
   }
   return a;
+}
+
+ChannelAudit auditWhenRecorded(const std::string& log_path, const std::vector<ExpectedReport>& expected,
+                               double quiet_s, double max_s) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto last_change = start;
+  std::error_code ec;
+  auto last_size = std::filesystem::file_size(log_path, ec);
+  while (true) {
+    ChannelAudit a = auditChannels(log_path, expected);
+    if (a.missing == 0 || !a.log_error.empty()) return a;
+    const auto now = Clock::now();
+    const auto size = std::filesystem::file_size(log_path, ec);
+    if (size != last_size) {
+      last_size = size;
+      last_change = now;
+    } else if (std::chrono::duration<double>(now - last_change).count() >= quiet_s) {
+      return a;
+    }
+    if (std::chrono::duration<double>(now - start).count() >= max_s) {
+      a.recorder_still_writing = true;
+      return a;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
 }
 
 std::string ChannelAudit::status() const {

@@ -74,4 +74,13 @@ struct ChannelAudit {
 /// Reads the reports (a missing file: unreported) and the log at `log_path`.
 ChannelAudit auditChannels(const std::string& log_path, const std::vector<ExpectedReport>& expected);
 
+/// The audit of a log the recorder may still be writing (every publisher has
+/// exited, so its report is final): repeats auditChannels until nothing
+/// published is missing, or the log has not grown for `quiet_s` [s] (what is
+/// missing then is lost, not late), or `max_s` [s] have passed (then
+/// recorder_still_writing is set). Waiting for the messages rather than for a
+/// quiet file: foreign traffic on the URL keeps a file growing forever.
+ChannelAudit auditWhenRecorded(const std::string& log_path, const std::vector<ExpectedReport>& expected,
+                               double quiet_s, double max_s);
+
 }  // namespace swarm::logio
