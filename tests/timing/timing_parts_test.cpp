@@ -1,12 +1,17 @@
 // The pieces behind swarm-timing's figures, without processes: the
 // simulator's state -> command latency bookkeeping, the nothing-lost audit of
-// a run log, the window of timestamped samples and the fleet summary.
+// a run log, the window of timestamped samples, the fleet summary, and the
+// refusal to print figures of a run that could not be measured.
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 #include "agent_figures.hpp"
 #include "command_latency.hpp"
 #include "log_audit.hpp"
 #include "samples.hpp"
+#include "timing_output.hpp"
+#include "timing_run.hpp"
 
 namespace swarm {
 namespace {
@@ -97,6 +102,53 @@ TEST(FleetFigures, MissRateAndSlowestAgent) {
   EXPECT_DOUBLE_EQ(f.miss_rate, 10.0 / 2000.0);
   EXPECT_NEAR(f.loop_rate_min_hz, 1e6 / 10100, 1e-9);
   EXPECT_DOUBLE_EQ(f.period_p99_error_us.max, 1000.0);
+}
+
+// A run whose log holds the figures: simulator and agent statuses, a complete audit.
+timing::TimingResult measuredRun() {
+  timing::TimingResult r;
+  r.sim.seen = true;
+  r.sim.last.realtime_factor = 0.98f;
+  r.fleet.agents = 7;
+  r.fleet.ticks = 7000;
+  r.channel_audit = {{"complete", true}, {"status", "complete"}, {"published", 100}, {"logged", 100}, {"missing", 0}};
+  return r;
+}
+
+std::string table(const timing::TimingResult& r) {
+  std::ostringstream out;
+  timing::printTimingTable(r, false, out);
+  return out.str();
+}
+
+TEST(NotMeasured, AMeasuredRunPrintsItsFigures) {
+  const timing::TimingResult r = measuredRun();
+  EXPECT_EQ(timing::notMeasuredReason(r), "");
+  EXPECT_NE(table(r).find("real-time factor 0.98"), std::string::npos) << table(r);
+}
+
+TEST(NotMeasured, MissingDataGivesNoTableOfZeros) {
+  timing::TimingResult no_sim = measuredRun();
+  no_sim.sim.seen = false;
+  no_sim.sim.last = {};
+  timing::TimingResult no_agents = measuredRun();
+  no_agents.fleet = {};
+  timing::TimingResult incomplete = measuredRun();
+  incomplete.channel_audit = {{"complete", false}, {"status", "incomplete"}, {"published", 162717}, {"logged", 41929},
+                              {"missing", 120788}, {"recorder_still_writing", true}};
+  timing::TimingResult no_audit = measuredRun();
+  no_audit.channel_audit = nullptr;
+  for (timing::TimingResult* r : {&no_sim, &no_agents, &incomplete, &no_audit}) {
+    r->error = timing::notMeasuredReason(*r);
+    EXPECT_FALSE(r->error.empty());
+    const std::string t = table(*r);
+    EXPECT_NE(t.find("not measured: "), std::string::npos) << t;
+    EXPECT_EQ(t.find("real-time factor"), std::string::npos) << t;
+    EXPECT_EQ(t.find("0.00x"), std::string::npos) << t;
+    EXPECT_EQ(timing::timingJson(*r)["measured"], false);
+  }
+  EXPECT_NE(incomplete.error.find("120788 of 162717 published messages missing"), std::string::npos) << incomplete.error;
+  EXPECT_NE(incomplete.error.find("still writing"), std::string::npos) << incomplete.error;
 }
 
 }  // namespace

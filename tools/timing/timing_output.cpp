@@ -110,6 +110,7 @@ json timingJson(const TimingResult& r) {
   j["launch_exit_code"] = r.launch.exit_code;
   j["launch_wall_s"] = r.launch.wall_s;
   j["error"] = r.error.empty() ? json(nullptr) : json(r.error);
+  j["measured"] = r.error.empty();
   j["window"] = {{"from_wall_us", r.from_wall_us},
                  {"to_wall_us", r.to_wall_us},
                  {"seconds", (r.to_wall_us - r.from_wall_us) * 1e-6},
@@ -190,6 +191,7 @@ json timingJson(const TimingResult& r) {
   j["ratios"] = ratios;
   json msgs;
   msgs["audit"] = auditJson(r.audit);
+  msgs["log_audit"] = r.channel_audit;
   if (r.metrics.is_object()) {
     msgs["report_messages_dropped"] = r.metrics.value("messages_dropped", json(nullptr));
     msgs["report_messages_dropped_detail"] = r.metrics.value("messages_dropped_detail", json(nullptr));
@@ -208,7 +210,12 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
                 (r.to_wall_us - r.from_wall_us) * 1e-6);
   out << line;
   if (!r.error.empty()) {
-    out << "  run failed: " << r.error << "\n";
+    // No table: a table of zeros or of ratios of zeros would read as a result.
+    out << "  not measured: " << r.error << "\n";
+    if (r.channel_audit.is_object())
+      out << "  log audit: " << r.channel_audit.value("status", std::string("?")) << ", "
+          << r.channel_audit.value("logged", int64_t{0}) << " logged of " << r.channel_audit.value("published", int64_t{0})
+          << " published, " << r.channel_audit.value("missing", int64_t{0}) << " missing\n";
     return;
   }
   out << "  in effect  simulator: " << (s.realtime.empty() ? "-" : s.realtime) << "  | /proc: " << r.sim.scheduling
@@ -295,6 +302,10 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
                 a.inexact_publishers ? (" (" + std::to_string(a.inexact_publishers) + " publishers without a final count)").c_str()
                                      : "");
   out << line;
+  if (r.channel_audit.is_object())
+    out << "            swarm-launch log audit: " << r.channel_audit.value("status", std::string("?")) << ", "
+        << r.channel_audit.value("logged", int64_t{0}) << " logged of " << r.channel_audit.value("published", int64_t{0})
+        << " published on every channel\n";
   if (r.metrics.is_object())
     out << "            swarm-report messages_dropped " << r.metrics.value("messages_dropped", json(nullptr)).dump() << " "
         << r.metrics.value("messages_dropped_detail", json(nullptr)).dump() << "\n";

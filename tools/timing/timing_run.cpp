@@ -45,6 +45,26 @@ void realtimeArgs(const TimingOptions& o, LaunchOptions& l) {
 
 }  // namespace
 
+// Every figure comes from the statuses in the log, so a log without the
+// simulator's and every agent's final status, or one that misses published
+// messages, would give zeros or a partial picture as if measured.
+std::string notMeasuredReason(const TimingResult& r) {
+  const std::string see = " (swarm-launch exit " + std::to_string(r.launch.exit_code) + ", see " +
+                          r.launch.launcher_output + ")";
+  if (!r.sim.seen) return "the log holds no simulator status" + see;
+  if (r.fleet.agents == 0 || r.fleet.ticks == 0) return "the log holds no agent's timing status" + see;
+  if (r.channel_audit.is_object() && !r.channel_audit.value("complete", false))
+    return "the log is incomplete: " + std::to_string(r.channel_audit.value("missing", int64_t{0})) + " of " +
+           std::to_string(r.channel_audit.value("published", int64_t{0})) + " published messages missing" +
+           (r.channel_audit.value("recorder_still_writing", false) ? ", the recorder was still writing" : "") +
+           " (per channel: " + r.opt.run_dir + "/log_audit.json)" + see;
+  if (!r.channel_audit.is_object())
+    return "no log audit (" + r.opt.run_dir + "/log_audit.json): completeness unknown" + see;
+  if (r.audit.inexact_publishers > 0)
+    return std::to_string(r.audit.inexact_publishers) + " processes left no final status in the log" + see;
+  return "";
+}
+
 TimingResult runTiming(const TimingOptions& opt) {
   TimingResult r;
   r.opt = opt;
@@ -145,6 +165,15 @@ TimingResult runTiming(const TimingOptions& opt) {
       r.metrics = nullptr;
     }
   }
+  std::ifstream audit(opt.run_dir + "/log_audit.json");
+  if (audit) {
+    try {
+      audit >> r.channel_audit;
+    } catch (const std::exception&) {
+      r.channel_audit = nullptr;
+    }
+  }
+  r.error = notMeasuredReason(r);
   return r;
 }
 

@@ -74,8 +74,15 @@ struct TimingResult {
   std::optional<RoundTripFigures> round_trip;
   LogAudit audit;
   nlohmann::json metrics;          // swarm-report's metrics.json (null when absent)
-  std::string error;               // why the run gave no figures ("" when it did)
+  nlohmann::json channel_audit;    // swarm-launch's log_audit.json: per channel (null when absent)
+  std::string error;               // why the run gave no figures ("" when it did): "not measured"
 };
+
+/// Why the run's figures cannot stand ("" when they can): no simulator or
+/// agent status in the log, an incomplete log (swarm-launch's log_audit.json),
+/// no audit at all, or processes without a final status. The tool then says
+/// "not measured" and exits non-zero instead of printing zeros.
+std::string notMeasuredReason(const TimingResult& r);
 
 /// Runs the measurement; the result holds the error when the run failed.
 TimingResult runTiming(const TimingOptions& opt);
