@@ -27,6 +27,14 @@ swarm_add_system_test(launch_test Launch.KilledAgentIsReportedRestartedAndRejoin
 swarm_add_system_test(launch_test Launch.BadScenariosStopBeforeAnyProcessStarts "system" 120)
 swarm_add_system_test(launch_test Launch.AuthKeyFlagSignsEveryPoseCommandAndAffine "system" 180)
 
+# Issue 13: the build's own recorder whatever PATH offers, and every channel
+# of a 150 s lockstep flight audited against the log.
+add_executable(log_audit_test log_audit_test.cpp)
+target_link_libraries(log_audit_test PRIVATE swarm_systest swarm_lcm_tools GTest::gtest GTest::gtest_main)
+add_dependencies(log_audit_test swarm-launch swarm-sim swarm-agent)
+swarm_add_system_test(log_audit_test LogAudit.RecorderThatCannotTakeTheQueueShimStopsTheLaunch "system" 120)
+swarm_add_system_test(log_audit_test LogAudit.PaperSevenLockstepLogCompleteOnEveryChannel "system" 240)
+
 add_executable(replay_test replay_test.cpp)
 target_link_libraries(replay_test PRIVATE swarm_systest GTest::gtest GTest::gtest_main)
 add_dependencies(replay_test swarm-launch swarm-sim swarm-agent swarm-replay-agent)
