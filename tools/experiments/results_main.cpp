@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   std::cout << "| experiment | paper | formed at | peak error avoiding | back in shape after | mean error once formed | "
                "min clearance | min drone distance | collisions | command |\n"
             << "|---|---|---|---|---|---|---|---|---|---|\n";
-  int missing = 0;
+  int unusable = 0;  // scenarios without a run, or whose log is incomplete
   for (const YAML::Node& e : root["experiments"]) {
     const std::string s = e["scenario"].as<std::string>();
     const std::string path = runs + "/" + s + "/metrics.json";
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
     nlohmann::json m;
     if (!(in >> m)) {
       std::cerr << "swarm-results: no run for " << s << " (" << path << ")\n";
-      ++missing;
+      ++unusable;
       continue;
     }
     // Avoidance once the formation has formed (the take-off, where drones
@@ -88,8 +88,16 @@ int main(int argc, char** argv) {
         recovery = ep["recovery_time_s"];
     }
     const double mean = meanErrorAfter(runs + "/" + s + "/tracking_error.csv", from);
+    // A run whose log misses published messages (swarm-launch's audit) is
+    // no result: its row says so and the table exits non-zero.
+    std::string log_note;
+    if (m.contains("log_audit") && !m["log_audit"].value("complete", false)) {
+      log_note = " **log incomplete: " + std::to_string(m["log_audit"].value("missing", int64_t{0})) + " of " +
+                 std::to_string(m["log_audit"].value("published", int64_t{0})) + " messages missing**";
+      ++unusable;
+    }
     std::ostringstream row;
-    row << "| " << s << " (" << e["section"].as<std::string>() << ") | " << e["paper"].as<std::string>() << " | "
+    row << "| " << s << " (" << e["section"].as<std::string>() << ")" << log_note << " | " << e["paper"].as<std::string>() << " | "
         << fmt(formed, 1, " s") << " | " << (any ? fmt(peak, 2, " m") : std::string("none")) << " | "
         << (any ? (recovery.is_string() ? std::string("never") : fmt(recovery, 1, " s")) : std::string("-")) << " | "
         << (std::isnan(mean) ? std::string("-") : fmt(mean, 3, " m")) << " | " << fmt(m["min_obstacle_clearance_m"], 2, " m") << " | "
@@ -97,5 +105,5 @@ int main(int argc, char** argv) {
         << s << ".yaml --mode " << mode << "` |";
     std::cout << row.str() << "\n";
   }
-  return missing ? 1 : 0;
+  return unusable ? 1 : 0;
 }
