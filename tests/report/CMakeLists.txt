@@ -14,6 +14,9 @@ swarm_add_gtest(NAME report_metrics_test
           obstacle_footprint_test.cpp plot_outputs_test.cpp
   LIBS swarm_report report_test_support)
 
+# The launcher's per-channel log audit against logs with known losses.
+swarm_add_gtest(NAME channel_audit_test SOURCES channel_audit_test.cpp LIBS swarm_logio nlohmann_json::nlohmann_json)
+
 # Tests that run the binary find it through a compiled-in absolute path.
 foreach(t report_cli_test report_bad_input_test)
   if(t STREQUAL report_cli_test)
@@ -29,7 +32,7 @@ endforeach()
 # The replay runs as one test inside its own network namespace, so its
 # multicast traffic cannot leave the machine or meet a parallel test's.
 add_executable(report_replay_test report_replay_test.cpp)
-target_link_libraries(report_replay_test PRIVATE report_test_support GTest::gtest GTest::gtest_main)
+target_link_libraries(report_replay_test PRIVATE report_test_support swarm_lcm_tools GTest::gtest GTest::gtest_main)
 target_compile_definitions(report_replay_test PRIVATE SWARM_REPORT_BIN="$<TARGET_FILE:swarm-report>")
 add_dependencies(report_replay_test swarm-report)
 add_test(NAME report_replay_netns
