@@ -23,7 +23,10 @@ import copy
 import csv
 import hashlib
 import json
+import ctypes
+import fcntl
 import math
+import mmap
 import os
 import shutil
 import signal
@@ -157,7 +160,10 @@ def log_digest(path):
     every compared channel's payload sequence equal."""
     hashes, counts = {}, {}
     with open(path, "rb") as f:
-        data = f.read()
+        if os.fstat(f.fileno()).st_size == 0:
+            data = b""
+        else:
+            data = mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ)
     pos, size = 0, len(data)
     while pos + 28 <= size:
         sync, _event, _utime, clen, dlen = struct.unpack_from(">IqqII", data, pos)
@@ -166,7 +172,7 @@ def log_digest(path):
         pos += 28
         if pos + clen + dlen > size:
             break  # truncated tail: compare what is whole
-        channel = data[pos:pos + clen].decode("utf-8", "replace")
+        channel = bytes(data[pos:pos + clen]).decode("utf-8", "replace")
         payload = data[pos + clen:pos + clen + dlen]
         pos += clen + dlen
         if not digest_channel_included(channel):
@@ -575,6 +581,16 @@ def last_problem(path, limit=300):
     return lines[-1][:limit] if lines else ""
 
 
+def _die_with_parent():
+    """In the child before exec: SIGKILL when the sweep's thread that started it
+    dies (even by SIGKILL), so no run flies on unowned; netns_run.sh's unshare
+    --kill-child then takes the whole namespace with it."""
+    try:
+        ctypes.CDLL(None, use_errno=True).prctl(1, signal.SIGKILL, 0, 0, 0)  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):
+        pass
+
+
 class Runner:
     def __init__(self, args, spec):
         self.args = args
@@ -595,7 +611,7 @@ class Runner:
         env.pop("SWARM_IN_NETNS", None)
         with open(log_path, "wb") as log:
             p = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-                                 start_new_session=True, env=env)
+                                 start_new_session=True, env=env, preexec_fn=_die_with_parent)
         with self.lock:
             self.procs.add(p)
         timed_out = False
@@ -678,6 +694,7 @@ class Runner:
             cmd = [os.path.join(self.bin, "swarm-report"), os.path.join(d, "swarm.lcmlog"), "--out", d, "-q"]
             if not self.args.run_plots:
                 cmd.append("--no-plots")
+            os.makedirs(os.path.join(d, "logs"), exist_ok=True)
             rc, timed_out = self._call(cmd, os.path.join(d, "logs", "sweep_report.log"), 600)
             if rc is None or (self.stop.is_set() and not timed_out):
                 return None
@@ -1016,7 +1033,7 @@ def write_plots(spec, points, runs, records, out):
                                  "interval\" noenhanced" % (mean_dat, i, i + 1, lab))
             script.append("plot " + ", ".join(parts))
             made += 1
-    head = ["set terminal pngcairo size 800,520 enhanced font ',10'", "set grid", "set key outside bottom center",
+    head = ["set terminal pngcairo size 900,520 enhanced font ',10'", "set grid", "set key outside right top",
             "set key noenhanced"]
     gp_path = os.path.join(pdir, "plots.gp")
     with open(gp_path, "w") as f:
@@ -1120,6 +1137,12 @@ def main(argv):
             print("swarm-sweep: without namespaces concurrent runs would hear each other: -j 1", file=sys.stderr)
             args.jobs = 1
     os.makedirs(out, exist_ok=True)
+    lock = open(os.path.join(out, ".swarm-sweep.lock"), "w")
+    try:
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        print("swarm-sweep: another swarm-sweep is using %s" % out, file=sys.stderr)
+        return 2
     command = "tools/swarm-sweep " + " ".join(argv)
     plan = {"sweep": spec["file"], "name": spec["name"], "out": out, "command": command,
             "runs": [{"id": r["id"], "dir": os.path.relpath(r["dir"], out), "inputs": r["inputs"]} for r in runs]}
