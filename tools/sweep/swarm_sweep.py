@@ -1017,7 +1017,9 @@ def write_plots(spec, points, runs, records, out):
                        "set title \"%s vs %s\" noenhanced" % (head, axis),
                        "set xlabel \"%s\" noenhanced" % axis,
                        "set ylabel \"%s%s\" noenhanced" % (head, " [%s]" % unit if unit else "")]
-            if numeric:
+            if axis == "seed" and len(vals) <= 25:
+                script.append("set xtics 1")
+            elif numeric:
                 script.append("set xtics autofreq")
                 script.append("set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05")
             else:
