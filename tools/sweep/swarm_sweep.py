@@ -1031,11 +1031,13 @@ def write_plots(spec, points, runs, records, out):
                 parts.append("'%s' index %d using 1:2 with points pt 7 ps 0.6 lc %d title \"%s\" noenhanced" % (
                     runs_dat, i, i + 1, lab))
                 if axis != "seed":
-                    parts.append("'%s' index %d using 1:2:3:4 with yerrorlines lw 1.5 lc %d title \"%s: mean, 95%% "
-                                 "interval\" noenhanced" % (mean_dat, i, i + 1, lab))
+                    # a line between values only where the axis is numeric
+                    parts.append("'%s' index %d using 1:2:3:4 with %s lw 1.5 lc %d title \"%s: mean, 95%% "
+                                 "interval\" noenhanced" % (mean_dat, i, "yerrorlines" if numeric else "yerrorbars",
+                                                            i + 1, lab))
             script.append("plot " + ", ".join(parts))
             made += 1
-    head = ["set terminal pngcairo size 900,520 enhanced font ',10'", "set grid", "set key outside right top",
+    head = ["set terminal pngcairo size 900,520 noenhanced font ',10'", "set grid", "set key outside right top",
             "set key noenhanced"]
     gp_path = os.path.join(pdir, "plots.gp")
     with open(gp_path, "w") as f:
