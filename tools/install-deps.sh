@@ -12,7 +12,7 @@ PACKAGES=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libsodium-dev
   iproute2 nftables procps psmisc          # namespaces, fault injection, process checks
   gnuplot-nox ffmpeg                       # plots and videos
-  python3 python3-yaml                     # tools/swarm-sweep
+  python3 python3-yaml python3-distributed # tools/swarm-sweep (and its Dask cluster mode)
   rt-tests                                 # cyclictest for timing comparisons
   clang libclang-rt-14-dev                 # libFuzzer targets
   default-jdk-headless liblcm-java libjchart2d-java   # lcm-spy and its type jar

@@ -11,3 +11,10 @@ set_tests_properties(sweep_table_isolation_resume PROPERTIES LABELS "system" TIM
 # Its pure parts (statistics, sweep file, derived scenario, digest, metrics): no runs.
 add_test(NAME sweep_unit COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_unit_test.py)
 set_tests_properties(sweep_unit PROPERTIES LABELS "unit" TIMEOUT 60)
+
+# The same sweep on a local Dask cluster (scheduler + two worker processes)
+# and on the local pool: the same tables (tools/swarm-sweep --cluster).
+add_test(NAME sweep_dask_cluster_matches_local
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cluster_test.py
+                 --bin-dir ${SWARM_BIN_DIR} --out ${CMAKE_BINARY_DIR}/test-runs/sweep_cluster)
+set_tests_properties(sweep_dask_cluster_matches_local PROPERTIES LABELS "system" TIMEOUT 300 SKIP_RETURN_CODE 77)

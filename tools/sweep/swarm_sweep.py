@@ -207,7 +207,15 @@ METRICS = [
     ("avoidance_episodes", "avoidance episodes", "", 2),
     ("formation_error_final_m", "final error", "m", 4),
     ("messages_dropped", "messages dropped", "", 1),
+    # How complete the measurement is: messages the logger recorded more than
+    # swarm-report's window late (a busy machine) leave their ticks out of the
+    # formation error, so the error metrics of such a run rest on fewer samples
+    # even when its flight is bit for bit another's (equal log digests).
+    ("late_messages", "late in log", "", 1),
+    ("formation_error_samples", "error samples", "", 1),
 ]
+# Run-quality columns: in runs.csv and every run's row, not in the per-point table.
+QUALITY = ("messages_dropped", "late_messages", "formation_error_samples")
 FLAGS = ["never_formed", "never_recovered"]
 
 
@@ -258,6 +266,8 @@ def run_metrics(metrics, run_dir):
         "avoidance_episodes": episodes,
         "formation_error_final_m": metrics.get("formation_error_final_m"),
         "messages_dropped": metrics.get("messages_dropped"),
+        "late_messages": (metrics.get("decode") or {}).get("late_messages"),
+        "formation_error_samples": metrics.get("formation_error_samples"),
         "never_formed": formed is None,
         "never_recovered": never_recovered,
     }
@@ -672,7 +682,7 @@ class Runner:
                     os.remove(os.path.join(d, f))
             with open(scen, "w") as f:
                 f.write(run["text"])
-            cmd = ([NETNS_RUN] if self.args.netns else []) + [
+            cmd = ([getattr(self.args, "netns_run", NETNS_RUN)] if self.args.netns else []) + [
                 os.path.join(self.bin, "swarm-launch"), scen, "--out", d, "--quiet", "--no-report",
                 "--bin-dir", self.bin] + run["launch_args"]
             rc, timed_out = self._call(cmd, os.path.join(d, "launch.txt"), run["timeout_s"])
@@ -712,6 +722,22 @@ class Runner:
             os.remove(os.path.join(d, "swarm.lcmlog"))
         return rec
 
+    def run_retrying_late(self, run, retries):
+        """run(), flown again up to `retries` times while its log has late
+        messages: the flight is the same (lockstep), its measurement complete."""
+        rec = self.run(run)
+        for attempt in range(1, retries + 1):
+            if not rec or rec["status"] != "ok" or not (rec["metrics"] or {}).get("late_messages"):
+                break
+            os.remove(os.path.join(run["dir"], LAUNCH_EXIT))
+            again = self.run(run)
+            if again is None:
+                return None
+            again["late_retries"] = attempt
+            write_json_atomic(os.path.join(run["dir"], RECORD), again)
+            rec = again
+        return rec
+
     def _record(self, run, status, reason, t0, rc, metrics=None, digest=None):
         ex = read_json(os.path.join(run["dir"], LAUNCH_EXIT)) or {}
         rec = {"schema": RECORD_SCHEMA, "run": run["id"], "point": run["point"],
@@ -722,6 +748,116 @@ class Runner:
                "metrics": metrics, "digest": digest}
         write_json_atomic(os.path.join(run["dir"], RECORD), rec)
         return rec
+
+
+# ---------------------------------------------------------------------------
+# On a Dask cluster: each run is one task; the worker flies it in a scratch
+# folder of its own (its own network namespace, its build) and returns the
+# run's small files; the client writes them into DIR/runs/<run> and tables
+# them exactly as a local pool's runs.
+
+# Files a worker sends back (the log only with --fetch-logs).
+REMOTE_FILES = ("sweep_run.json", "metrics.json", "scenario.yaml", "launch.txt", "launch_exit.json",
+                "launch_events.jsonl", "formation.yaml", "positions.csv", "targets.csv", "tracking_error.csv",
+                "accelerations.csv", "ranges.csv", "safety.csv", "events.csv", "formation_snapshots.csv",
+                "obstacles.csv")
+
+
+def remote_run(task):
+    """Runs on a Dask worker: flies task["run"] and returns its record and files."""
+    import socket
+    import tempfile
+    from types import SimpleNamespace
+    scratch = tempfile.mkdtemp(prefix="swarm-sweep-")
+    try:
+        args = SimpleNamespace(bin_dir=task["bin_dir"], netns=task["netns"], netns_run=task["netns_run"],
+                               run_plots=False, drop_logs=False)
+        run = dict(task["run"], dir=os.path.join(scratch, "run"))
+        rec = Runner(args, None).run_retrying_late(run, task.get("retry_late", 0))
+        names = list(REMOTE_FILES) + (["swarm.lcmlog"] if task["fetch_logs"] else [])
+        files = {}
+        for n in names:
+            path = os.path.join(run["dir"], n)
+            if os.path.isfile(path):
+                with open(path, "rb") as f:
+                    files[n] = f.read()
+        return {"record": rec, "files": files, "worker": socket.gethostname()}
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def run_on_cluster(args, spec, todo, records, prog, on_interrupt):
+    """Submits every run of todo to the Dask scheduler args.cluster (an address
+    or a scheduler file); returns True when interrupted."""
+    try:
+        from distributed import Client, wait
+    except ImportError:
+        print("swarm-sweep: --cluster needs Dask distributed (apt-get install python3-distributed)", file=sys.stderr)
+        raise SystemExit(2)
+    if os.path.isfile(args.cluster):
+        client = Client(scheduler_file=args.cluster, timeout=30)
+    else:
+        client = Client(args.cluster, timeout=30)
+    try:
+        # The workers import this file by name (their own copy, sent here),
+        # and use the build and the checkout at the same paths as here.
+        client.upload_file(os.path.abspath(__file__))
+        import swarm_sweep as mod
+        prog.jobs = max(1, sum(client.nthreads().values()))
+        if not args.quiet:
+            print("swarm-sweep: cluster %s: %d workers, %d threads" % (
+                client.scheduler.address, len(client.nthreads()), prog.jobs), file=sys.stderr)
+        futures = {}
+        for r in todo:
+            task = {"run": {k: r[k] for k in ("id", "point", "values", "seed", "rep", "text", "launch_args",
+                                              "inputs", "timeout_s")},
+                    "bin_dir": args.bin_dir, "netns": args.netns, "netns_run": NETNS_RUN,
+                    "fetch_logs": args.fetch_logs, "retry_late": args.retry_late}
+            futures[client.submit(mod.remote_run, task, pure=False, key="swarm-sweep-" + hashlib.sha256(
+                (r["inputs"] + r["id"] + str(time.time())).encode()).hexdigest()[:24])] = r
+        pending = set(futures)
+        while pending:
+            if on_interrupt():
+                client.cancel(list(pending))  # runs already flying finish on their workers, unread
+                return True
+            with prog.lock:
+                prog.flying = min(len(pending), prog.jobs)
+            try:
+                done, _ = wait(list(pending), timeout=0.5, return_when="FIRST_COMPLETED")
+            except Exception as e:  # the wait's timeout (its class differs between versions)
+                if "timeout" in type(e).__name__.lower():
+                    continue
+                raise
+            for fut in done:
+                pending.discard(fut)
+                r = futures[fut]
+                try:
+                    res = fut.result()
+                except Exception as e:  # the worker died or raised: a failed run with its reason
+                    os.makedirs(r["dir"], exist_ok=True)
+                    rec = Runner(args, spec)._record(dict(r), "failed", "cluster task failed: %s" % e,
+                                                     time.monotonic(), None)
+                else:
+                    rec = res["record"]
+                    if rec is not None:
+                        if os.path.isdir(r["dir"]):
+                            shutil.rmtree(r["dir"])
+                        os.makedirs(r["dir"])
+                        for name, data in res["files"].items():
+                            if name == RECORD:
+                                continue
+                            with open(os.path.join(r["dir"], name), "wb") as f:
+                                f.write(data)
+                        rec["worker"] = res["worker"]
+                        write_json_atomic(os.path.join(r["dir"], RECORD), rec)  # last: the run is done
+                if rec is not None:
+                    records[r["id"]] = rec
+                    with prog.lock:
+                        prog.flying += 1  # update() counts this one as landed
+                    prog.update(rec=rec)
+        return False
+    finally:
+        client.close()
 
 
 def existing_record(run, retry_failed):
@@ -891,14 +1027,14 @@ def write_tables(spec, points, runs, records, out, command):
           "is undefined in a run (never formed, no avoidance) is left out of its statistics and counted "
           "(n = runs with a value)." % (" and repetitions" if spec["repetitions"] > 1 else ""), ""]
     heads = ["point"] + ["`%s`" % a for a in axes] + ["runs ok / failed"] + [
-        "%s%s" % (h, " [%s]" % u if u else "") for _k, h, u, _d in METRICS if _k not in ("messages_dropped",)]
+        "%s%s" % (h, " [%s]" % u if u else "") for _k, h, u, _d in METRICS if _k not in QUALITY]
     L += ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
     for s in summary:
         vals = dict(s["values"])
         cells = [s["point"]] + [value_label(a, vals[a]) for a in axes] + [
             "%d / %d%s" % (s["ok"], s["failed"], " (%d not run)" % s["not_run"] if s["not_run"] else "")]
         for k, _h, _u, dg in METRICS:
-            if k == "messages_dropped":
+            if k in QUALITY:
                 continue
             st = s["stats"][k]
             c = _stat_cell(st, dg)
@@ -911,6 +1047,12 @@ def write_tables(spec, points, runs, records, out, command):
                 extra.append("n=%d" % st["n"])
             cells.append(c + (" (%s)" % ", ".join(extra) if extra else ""))
         L.append("| " + " | ".join(cells) + " |")
+    late = [r["id"] for r in runs if ((records.get(r["id"]) or {}).get("metrics") or {}).get("late_messages")]
+    if late:
+        L += ["", "%d run(s) had messages recorded late in their log (the logger fell behind on a busy machine): "
+              "swarm-report leaves the ticks it could not complete out of the formation error, so those runs' "
+              "error metrics rest on fewer samples (columns \"late in log\", \"error samples\" below): %s."
+              % (len(late), ", ".join(late))]
     L += ["", "## Failed runs", ""]
     failed = [r for r in runs if r["id"] in records and records[r["id"]]["status"] != "ok"]
     if failed:
@@ -1089,10 +1231,18 @@ def parse_args(argv):
     ap.add_argument("--drop-logs", action="store_true",
                     help="delete each run's swarm.lcmlog once measured and digested (saves ~1 MB per simulated s)")
     ap.add_argument("--retry-failed", action="store_true", help="fly failed runs again (ok runs are kept)")
+    ap.add_argument("--retry-late", type=int, default=0, metavar="K",
+                    help="fly a run again, up to K times, while its log has messages recorded late (a busy "
+                         "machine: its error metrics then rest on fewer samples); default 0: flag them only")
     ap.add_argument("--table-only", action="store_true", help="fly nothing: table the runs already done")
     ap.add_argument("--dry-run", action="store_true", help="print the planned runs and exit")
     ap.add_argument("--no-netns", action="store_true",
                     help="do not give each run its own network namespace (runs then hear each other: -j 1 only)")
+    ap.add_argument("--cluster", metavar="ADDRESS|FILE",
+                    help="fly the runs on a Dask cluster: the scheduler's address (tcp://host:8786) or its "
+                         "scheduler file; every worker needs this checkout and its build at the same paths, "
+                         "and root for the namespaces")
+    ap.add_argument("--fetch-logs", action="store_true", help="with --cluster: bring each run's swarm.lcmlog back too")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress line")
     a = ap.parse_args(argv)
     if a.jobs < 1:
@@ -1184,7 +1334,7 @@ def main(argv):
                     r = queue.pop(0)
                 prog.update(started=True)
                 try:
-                    rec = runner.run(r)
+                    rec = runner.run_retrying_late(r, args.retry_late)
                 except Exception as e:  # a bug or an I/O error: record it, never drop the run
                     rec = runner._record(r, "failed", "swarm-sweep error: %s" % e, time.monotonic(), None)
                 if rec is None:
@@ -1195,7 +1345,13 @@ def main(argv):
                 prog.update(rec=rec)
 
         threads = [threading.Thread(target=worker, daemon=True) for _ in range(min(args.jobs, len(todo)))]
-        if not args.quiet:
+        if args.cluster:
+            threads = []
+            if not args.quiet:
+                print("swarm-sweep: %s: %d runs, %d already done, %d to fly on the cluster, out %s" % (
+                    spec["name"], len(runs), resumed, len(todo), out), file=sys.stderr)
+            interrupted = run_on_cluster(args, spec, todo, records, prog, lambda: interrupted) or interrupted
+        elif not args.quiet:
             print("swarm-sweep: %s: %d runs (%d points x %d seeds x %d repetitions), %d already done, %d to fly, "
                   "-j %d, out %s" % (spec["name"], len(runs), len(points), len(spec["seeds"]), spec["repetitions"],
                                      resumed, len(todo), args.jobs, out), file=sys.stderr)
@@ -1208,6 +1364,14 @@ def main(argv):
         prog.close()
         for s, h in old.items():
             signal.signal(s, h)
+    # The table's metrics are read from each run's metrics.json now (the record
+    # keeps the ones of its day): a changed definition needs no new flight.
+    for r in runs:
+        rec = records.get(r["id"])
+        if rec and rec["status"] == "ok":
+            m = load_metrics_json(os.path.join(r["dir"], "metrics.json"))
+            if m is not None:
+                rec["metrics"] = run_metrics(m, r["dir"])
     summary = write_tables(spec, points, runs, records, out, command)
     plots = "plots skipped (--no-plots)" if args.no_plots else write_plots(spec, points, runs, records, out)
     n_ok = sum(1 for r in records.values() if r["status"] == "ok")
