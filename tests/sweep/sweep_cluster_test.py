@@ -72,8 +72,10 @@ def main():
     procs = []
     sched_file = os.path.join(a.out, "scheduler.json")
     try:
-        procs.append(subprocess.Popen(["dask", "scheduler", "--scheduler-file", sched_file, "--host", "127.0.0.1",
-                                       "--port", "0", "--no-dashboard"],
+        # Debian's dask (this interpreter's), not whatever `dask` PATH finds first.
+        procs.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
+                                       "--scheduler-file", sched_file, "--host", "127.0.0.1", "--port", "0",
+                                       "--no-dashboard"],
                                       stdout=open(os.path.join(a.out, "scheduler.log"), "w"),
                                       stderr=subprocess.STDOUT, start_new_session=True))
         deadline = time.monotonic() + 30
@@ -82,7 +84,8 @@ def main():
         if not check(os.path.exists(sched_file), "the scheduler wrote its file"):
             return 1
         for i in (1, 2):
-            procs.append(subprocess.Popen(["dask", "worker", "--scheduler-file", sched_file, "--nthreads", "1",
+            procs.append(subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker",
+                                           "--scheduler-file", sched_file, "--nthreads", "1",
                                            "--no-dashboard", "--name", "worker-%d" % i,
                                            "--local-directory", os.path.join(a.out, "worker-%d" % i)],
                                           stdout=open(os.path.join(a.out, "worker-%d.log" % i), "w"),
