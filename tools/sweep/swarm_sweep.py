@@ -1283,7 +1283,7 @@ def main(argv):
             print("swarm-sweep: no swarm-launch in %s (build first, or pass --bin-dir / set SWARM_BIN_DIR)"
                   % args.bin_dir, file=sys.stderr)
             return 2
-        if args.netns and os.geteuid() != 0:
+        if args.netns and os.geteuid() != 0 and not args.cluster:  # on a cluster the workers need root
             print("swarm-sweep: not root, so no network namespace per run: runs go one at a time (-j 1) on "
                   "this host's multicast route (ip route add 224.0.0.0/4 dev lo)", file=sys.stderr)
             args.netns = False
