@@ -1172,7 +1172,13 @@ def write_plots(spec, points, runs, records, out):
             for i, lab in enumerate(labels):
                 parts.append("'%s' index %d using 1:2 with points pt 7 ps 0.6 lc %d title \"%s\" noenhanced" % (
                     runs_dat, i, i + 1, lab))
-                if axis != "seed":
+                if axis == "seed":  # the seeds are samples: their mean and 95% interval as lines
+                    st = describe([y for _x, y in series[lab]])
+                    parts.append("%r with lines lw 1.5 lc %d title \"%s: mean\" noenhanced" % (st["mean"], i + 1, lab))
+                    if st["ci95_lo"] is not None:
+                        parts.append("%r with lines dt 2 lc %d title \"95%% interval\"" % (st["ci95_lo"], i + 1))
+                        parts.append("%r with lines dt 2 lc %d notitle" % (st["ci95_hi"], i + 1))
+                else:
                     # a line between values only where the axis is numeric
                     parts.append("'%s' index %d using 1:2:3:4 with %s lw 1.5 lc %d title \"%s: mean, 95%% "
                                  "interval\" noenhanced" % (mean_dat, i, "yerrorlines" if numeric else "yerrorbars",
