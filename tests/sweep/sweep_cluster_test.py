@@ -90,6 +90,9 @@ def main():
                                            "--local-directory", os.path.join(a.out, "worker-%d" % i)],
                                           stdout=open(os.path.join(a.out, "worker-%d.log" % i), "w"),
                                           stderr=subprocess.STDOUT, start_new_session=True))
+        from distributed import Client
+        with Client(scheduler_file=sched_file, timeout=30) as c:  # both workers in before the sweep
+            c.wait_for_workers(2, timeout=60)
         r = sweep(a, os.path.join(a.out, "cluster"), ["--cluster", sched_file])
         check(r.returncode == 0, "cluster sweep exit 0")
         check("2 workers, 2 threads" in r.stdout, "the sweep saw the two workers")

@@ -803,6 +803,14 @@ def run_on_cluster(args, spec, todo, records, prog, on_interrupt):
         # and use the build and the checkout at the same paths as here.
         client.upload_file(os.path.abspath(__file__))
         import swarm_sweep as mod
+        if not client.nthreads():
+            print("swarm-sweep: waiting for a worker to join %s" % client.scheduler.address, file=sys.stderr)
+            try:
+                client.wait_for_workers(1, timeout=120)
+            except Exception as e:
+                print("swarm-sweep: no worker joined %s in 120 s (%s)" % (client.scheduler.address, e),
+                      file=sys.stderr)
+                raise SystemExit(2)
         prog.jobs = max(1, sum(client.nthreads().values()))
         if not args.quiet:
             print("swarm-sweep: cluster %s: %d workers, %d threads" % (
