@@ -1261,6 +1261,7 @@ def parse_args(argv):
     a = ap.parse_args(argv)
     if a.jobs < 1:
         ap.error("-j must be >= 1")
+    a.bin_dir = os.path.abspath(a.bin_dir)  # the launcher and cluster workers get it as is
     return a
 
 
