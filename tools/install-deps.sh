@@ -4,7 +4,7 @@
 set -euo pipefail
 
 PACKAGES=(
-  build-essential cmake ninja-build pkg-config git
+  build-essential cmake ninja-build pkg-config git ccache
   liblcm-dev liblcm-bin libglib2.0-dev     # LCM 1.3.1 (lcm.pc needs glib headers)
   libeigen3-dev liboctomap-dev octomap-tools libfcl-dev
   libgtest-dev libgmock-dev libbenchmark-dev

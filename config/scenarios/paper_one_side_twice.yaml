@@ -29,7 +29,7 @@ scenario:
   control:
     follower: {law: theorem3, alpha: 1.0, k_robust: 0.05, boundary_layer_m: 0.1, max_speed_mps: 5.0, max_accel_mps2: 4.0}
     avoidance: {sensing_radius_m: 2.0, warning_radius_m: 1.0, k_obstacle: 0.3, k_collision: 0.2, k_reconfiguration: 0.5}
-    planner: {enabled: true}
+    planner: {enabled: true, sensed_extent_m: 6.0}   # short blocks: their continuation would meet the next one
     vehicle: {velocity_gain: 2.5, altitude_gain: 6.0, altitude_damping: 4.0, max_accel_mps2: 4.0}
   sensor: {pattern: ring, beams: 32, max_range_m: 2.0, noise_std_m: 0.01}
   metrics: {tolerance_m: 0.2, hold_s: 2.0}

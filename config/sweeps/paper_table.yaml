@@ -1,6 +1,6 @@
 # The README's results table over 20 seeds: every experiment of
 # config/experiments.yaml (the paper's section 5 and the cases it leaves
-# open), 10 scenarios x 20 seeds = 200 lockstep runs. DIR/results.md's
+# open), 12 scenarios x 20 seeds = 240 lockstep runs. DIR/results.md's
 # "per point" table is the results table with mean, standard deviation and
 # 95% interval per column. One command:
 #   tools/swarm-sweep config/sweeps/paper_table.yaml --out runs/sweeps/paper_table
@@ -21,6 +21,8 @@ sweep:
       - ../scenarios/paper_narrow_passage.yaml
       - ../scenarios/paper_five_right.yaml
       - ../scenarios/paper_real_leaders.yaml
+      - ../scenarios/paper_one_side_reactive.yaml
+      - ../scenarios/paper_real_leaders_reactive.yaml
       - ../scenarios/paper_disturbance_low_gain.yaml
       - ../scenarios/paper_disturbance_high_gain.yaml
       - ../scenarios/paper_3d.yaml

@@ -5,6 +5,7 @@ add_executable(experiments_test experiments_test.cpp)
 target_link_libraries(experiments_test PRIVATE swarm_systest yaml-cpp GTest::gtest GTest::gtest_main)
 add_dependencies(experiments_test swarm-launch swarm-sim swarm-agent swarm-report)
 
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/experiments.yaml)
 file(STRINGS ${PROJECT_SOURCE_DIR}/config/experiments.yaml lines REGEX "scenario: *[a-z0-9_]+")
 foreach(line ${lines})
   string(REGEX MATCH "scenario: *([a-z0-9_]+)" _ "${line}")

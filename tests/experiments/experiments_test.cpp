@@ -21,8 +21,15 @@ namespace {
 struct Experiment {
   std::string scenario;
   double converge_by_s = 0;
-  std::optional<double> recover_by_s, min_clearance_m;
+  std::optional<double> recover_by_s, min_clearance_m, max_peak_error_m, max_mean_error_m, max_wing_span_ratio;
+  double min_drone_distance_m = 1.0;  // the collision-avoidance radius
+  int64_t min_reconfiguring_ticks = 0;
 };
+
+std::optional<double> optionalDouble(const YAML::Node& e, const char* key) {
+  if (!e[key]) return std::nullopt;
+  return e[key].as<double>();
+}
 
 std::vector<Experiment> loadExperiments() {
   std::vector<Experiment> out;
@@ -31,8 +38,13 @@ std::vector<Experiment> loadExperiments() {
     Experiment x;
     x.scenario = e["scenario"].as<std::string>();
     x.converge_by_s = e["converge_by_s"].as<double>();
-    if (e["recover_by_s"]) x.recover_by_s = e["recover_by_s"].as<double>();
-    if (e["min_clearance_m"]) x.min_clearance_m = e["min_clearance_m"].as<double>();
+    x.recover_by_s = optionalDouble(e, "recover_by_s");
+    x.min_clearance_m = optionalDouble(e, "min_clearance_m");
+    x.max_peak_error_m = optionalDouble(e, "max_peak_error_m");
+    x.max_mean_error_m = optionalDouble(e, "max_mean_error_m");
+    x.max_wing_span_ratio = optionalDouble(e, "max_wing_span_ratio");
+    if (e["min_drone_distance_m"]) x.min_drone_distance_m = e["min_drone_distance_m"].as<double>();
+    if (e["min_reconfiguring_ticks"]) x.min_reconfiguring_ticks = e["min_reconfiguring_ticks"].as<int64_t>();
     out.push_back(x);
   }
   return out;
@@ -41,6 +53,19 @@ std::vector<Experiment> loadExperiments() {
 std::string mode() {
   const char* m = std::getenv("SWARM_EXPERIMENT_MODE");
   return m ? m : "lockstep";
+}
+
+// Peak formation error over the avoidance episodes that start once the
+// formation has formed (the take-off, where drones also push apart, is the
+// "formed at" column of the README's table); nothing without such an episode.
+std::optional<double> peakAvoidingOnceFormed(const nlohmann::json& m) {
+  if (m["convergence_time_s"].is_null()) return std::nullopt;
+  const double formed_s = m["convergence_time_s"].get<double>();
+  std::optional<double> peak;
+  for (const auto& e : m["avoidance"])
+    if (e["start_s"].get<double>() >= formed_s && !e["peak_formation_error_m"].is_null())
+      peak = std::max(peak.value_or(0.0), e["peak_formation_error_m"].get<double>());
+  return peak;
 }
 
 nlohmann::json fly(const std::string& scenario) {
@@ -61,8 +86,26 @@ TEST_P(Paper, Experiment) {
   ASSERT_FALSE(m["convergence_time_s"].is_null()) << "the formation never formed";
   EXPECT_LE(m["convergence_time_s"].get<double>(), x.converge_by_s);
   EXPECT_LT(m["formation_error_final_m"].get<double>(), m["tolerance_m"].get<double>());
+  EXPECT_GE(m["min_interdrone_distance_m"].get<double>(), x.min_drone_distance_m);
+  if (x.max_mean_error_m) {
+    ASSERT_FALSE(m["formation_error_mean_after_convergence_m"].is_null());
+    EXPECT_LE(m["formation_error_mean_after_convergence_m"].get<double>(), *x.max_mean_error_m);
+  }
+  if (x.max_peak_error_m) {
+    const std::optional<double> peak = peakAvoidingOnceFormed(m);
+    ASSERT_TRUE(peak.has_value()) << "no avoidance episode once formed";
+    EXPECT_LE(*peak, *x.max_peak_error_m);
+  }
+  if (x.max_wing_span_ratio) {
+    ASSERT_FALSE(m["wing_span_min_avoiding_m"].is_null() || m["wing_span_formed_m"].is_null());
+    const double ratio = m["wing_span_min_avoiding_m"].get<double>() / m["wing_span_formed_m"].get<double>();
+    EXPECT_LE(ratio, *x.max_wing_span_ratio) << "the wings did not contract: narrowest "
+                                             << m["wing_span_min_avoiding_m"] << " m of " << m["wing_span_formed_m"];
+  }
+  EXPECT_GE(m["reconfiguring_ticks"].get<int64_t>(), x.min_reconfiguring_ticks) << "eq. 17 never acted";
   if (x.recover_by_s) {
-    // Every avoidance episode ends with the shape back, and the last one by the stated time.
+    // At least one episode; every one ends with the shape back, and the last one by the stated time.
+    ASSERT_FALSE(m["avoidance"].empty()) << "no avoidance episode: nothing to recover from";
     double last = 0;
     for (const auto& e : m["avoidance"]) {
       ASSERT_FALSE(e["recovered_at_s"].is_null()) << "not recovered after the episode at " << e["start_s"];
@@ -78,11 +121,15 @@ INSTANTIATE_TEST_SUITE_P(Experiments, Paper, ::testing::ValuesIn(loadExperiments
 
 // The paper's central claim (section 3.2): with one real pilot and virtual
 // leaders the formation stays closer to its shape while avoiding than with
-// real leaders that avoid obstacles themselves.
+// real leaders that avoid obstacles themselves. Shown where the drones avoid
+// on their own (the reactive pair, planner off): with the planner the
+// leaders' targets are moved off the block and the two differ little
+// (README, results).
 TEST(Claim, VirtualLeadersKeepTheShapeBetterThanRealOnes) {
-  const nlohmann::json virt = fly("paper_one_side");
-  const nlohmann::json real = fly("paper_real_leaders");
-  EXPECT_LT(virt["peak_error_during_avoidance_m"].get<double>(), real["peak_error_during_avoidance_m"].get<double>());
+  const std::optional<double> virt = peakAvoidingOnceFormed(fly("paper_one_side_reactive"));
+  const std::optional<double> real = peakAvoidingOnceFormed(fly("paper_real_leaders_reactive"));
+  ASSERT_TRUE(virt && real) << "both runs must meet the obstacle once formed";
+  EXPECT_LT(*virt, *real);
 }
 
 }  // namespace

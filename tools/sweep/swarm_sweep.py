@@ -206,6 +206,11 @@ METRICS = [
     ("collisions", "collisions", "", 2),
     ("avoidance_episodes", "avoidance episodes", "", 2),
     ("formation_error_final_m", "final error", "m", 4),
+    # The wings contracting (paper eq. 17, section 3.1): the narrowest span
+    # across the direction of flight while avoiding over the formed span, and
+    # the ticks in which the reconfiguration term acted.
+    ("wing_span_ratio", "narrowest span / formed", "", 2),
+    ("reconfiguring_ticks", "eq. 17 ticks", "", 0),
     ("messages_dropped", "messages dropped", "", 1),
     # How complete the measurement is: messages the logger recorded more than
     # swarm-report's window late (a busy machine) leave their ticks out of the
@@ -238,6 +243,14 @@ def mean_error_after(csv_path, from_s):
     return total / n if n else None
 
 
+def span_ratio(metrics):
+    """Narrowest wing span while avoiding over the formed span; None where either is missing."""
+    low, formed = metrics.get("wing_span_min_avoiding_m"), metrics.get("wing_span_formed_m")
+    if not isinstance(low, (int, float)) or not isinstance(formed, (int, float)) or formed <= 0:
+        return None
+    return low / formed
+
+
 def run_metrics(metrics, run_dir):
     """The table's metrics from a run's metrics.json (and its tracking_error.csv)."""
     formed = metrics.get("convergence_time_s")
@@ -265,6 +278,8 @@ def run_metrics(metrics, run_dir):
         "collisions": metrics.get("collisions"),
         "avoidance_episodes": episodes,
         "formation_error_final_m": metrics.get("formation_error_final_m"),
+        "wing_span_ratio": span_ratio(metrics),
+        "reconfiguring_ticks": metrics.get("reconfiguring_ticks"),
         "messages_dropped": metrics.get("messages_dropped"),
         "late_messages": (metrics.get("decode") or {}).get("late_messages"),
         "formation_error_samples": metrics.get("formation_error_samples"),
