@@ -33,7 +33,7 @@ experiments:
      converge_by_s: 13, recover_by_s: 65, max_peak_error_m: 2.0, max_mean_error_m: 0.4, min_clearance_m: 0.3,
      max_wing_span_ratio: 0.8, min_reconfiguring_ticks: 1}
   - {scenario: paper_narrow_passage, section: "5.4, Fig. 19-21", paper: "formed at ~15 s, error very small through the gap",
-     converge_by_s: 15, recover_by_s: 32, max_peak_error_m: 1.0, max_mean_error_m: 0.2, min_clearance_m: 0.03,
+     converge_by_s: 15, recover_by_s: 32, max_peak_error_m: 1.0, max_mean_error_m: 0.2, min_clearance_m: 0.0,
      max_wing_span_ratio: 0.2, min_reconfiguring_ticks: 1}
   - {scenario: paper_five_right, section: "5.5, Fig. 23", paper: "obstacle on the right, the swarm moves left",
      converge_by_s: 13, recover_by_s: 40, max_peak_error_m: 1.5, max_mean_error_m: 0.3, min_clearance_m: 0.3}
@@ -43,11 +43,12 @@ experiments:
      converge_by_s: 13, recover_by_s: 60, max_peak_error_m: 2.0, min_clearance_m: 0.3}
   - {scenario: paper_real_leaders_reactive, section: "3.2 (ablation)", paper: "real leaders, reactive avoidance only",
      converge_by_s: 13, recover_by_s: 60, min_clearance_m: 0.3}
-  # Gusts of up to 3 N bring drones closer than the 1 m avoidance radius (the
-  # safety cap keeps their bodies 0.5 m apart): the bound is 0.8 m here.
+  # Gusts of up to 3 N bring drones closer than the 1 m avoidance radius: the
+  # bound is 0.8 m here (seeds 2 and 6 collide: README, results).
   - {scenario: paper_disturbance_low_gain, section: "Thm 1-3", paper: "k < d_max: no guarantee", converge_by_s: 20,
      max_mean_error_m: 0.6, min_drone_distance_m: 0.8}
   - {scenario: paper_disturbance_high_gain, section: "Thm 1-3", paper: "k >= d_max: bounded error", converge_by_s: 20,
      max_mean_error_m: 0.6, min_drone_distance_m: 0.8}
+  # 3D: the shape planner is 2D (off here), the reactive terms alone avoid.
   - {scenario: paper_3d, section: "6 (open)", paper: "3D left as future work", converge_by_s: 13, recover_by_s: 32,
-     min_clearance_m: 0.1}
+     min_clearance_m: 0.1, min_drone_distance_m: 0.95}

@@ -26,9 +26,6 @@ scenario:
     shape:
       - {t_s: 0, scale: [1.5, 1.5]}
   control:
-    # Gusts of 3 N push same-wing neighbours (1.5 m apart, no eq. 16 between them)
-    # together while the swarm forms: the safety cap keeps 0.5 m between bodies.
-    safety: {drone_margin_m: 0.5}
     follower: {law: theorem3, alpha: 1.0, k_robust: 0.2, boundary_layer_m: 0.3, max_speed_mps: 5.0, max_accel_mps2: 4.0}
     avoidance: {sensing_radius_m: 2.0, warning_radius_m: 1.0, k_obstacle: 0.6, k_collision: 0.2, k_reconfiguration: 0.0}
     vehicle: {velocity_gain: 2.5, altitude_gain: 6.0, altitude_damping: 4.0, max_accel_mps2: 4.0}

@@ -226,6 +226,7 @@ struct AgentBrain::Impl {
   }
 
   Eigen::Vector3d avoidTerm(const Inputs& in, const formation::AffineState& aff, Outputs& out) {
+    u_obstacle_last.setZero();
     if (!avoidance || !in.own.valid) return Eigen::Vector3d::Zero();
     nearby_scratch.clear();
     const int wing_i = spec.formation.wing[static_cast<size_t>(id - 1)];
@@ -244,6 +245,7 @@ struct AgentBrain::Impl {
     const auto o = avoidance->compute(in.own.state.p_W, in.own.state.v_W, in.hits, nearby_scratch);
     out.avoiding = o.u_obstacle_W.squaredNorm() > 1e-12 || o.u_collision_W.squaredNorm() > 1e-12;
     out.reconfiguring = o.u_reconfiguration_W.norm() > kReconfigurationActive_mps;
+    u_obstacle_last = o.u_obstacle_W;
     return o.u_total_W;
   }
 
@@ -295,6 +297,21 @@ struct AgentBrain::Impl {
     }
     return r.v_W;
   }
+  /// What a follower's neighbours feed forward (Theorem 3's p_dot): its law's
+  /// velocity with the drone-drone terms (eqs. 16-17) and the safety cap
+  /// towards drones, which act between neighbours alike, but nothing of the
+  /// obstacles (eqs. 14-15 and the cap towards obstacle points): those are
+  /// this drone's own, and fed forward they would carry its swerve through
+  /// Omega_ff^-1 to the whole formation (see Outputs::v_cmd_W).
+  Eigen::Vector3d sharedVelocity(const Inputs& in, const Eigen::Vector3d& v_without_obstacles) {
+    const Eigen::Vector3d v = formation::clampNorm(v_without_obstacles, spec.control.follower.max_speed_mps);
+    if (!avoidance || !in.own.valid) return v;
+    return formation::limitApproach(in.own.state.p_W, v, no_obstacles, nearby_scratch, airframe.body_radius_m, dim,
+                                    spec.control.safety)
+        .v_W;
+  }
+  const std::vector<Eigen::Vector3d> no_obstacles;
+
   /// The same for an acceleration command: the velocity it reaches within
   /// the velocity loop's time constant must respect the cap.
   Eigen::Vector3d safeAcceleration(const Inputs& in, const Eigen::Vector3d& a_cmd, Outputs& out) {
@@ -497,10 +514,10 @@ struct AgentBrain::Impl {
         v_prev_cmd = v_form;
         has_v_prev = true;
       }
-      v_form_pub = v_form;
       c.a_cmd_W = formFeedForward(v_form, in.dt_s);
       c.v_cmd_W = safeVelocity(in, formation::clampNorm(v_form + u_avoid, spec.control.follower.max_speed_mps), out);
       if (capped) c.a_cmd_W.setZero();
+      v_form_pub = sharedVelocity(in, v_form + u_avoid - u_obstacle_last);
     }
     vehicleCommand(in, c.v_cmd_W, c.a_cmd_W, accel, altitudeOf(r_i), 0.0, out);
     out.p_W = in.own.state.p_W;
@@ -510,6 +527,7 @@ struct AgentBrain::Impl {
     out.degraded |= !in.affine.valid;
   }
   Eigen::Vector3d v_form_pub = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u_obstacle_last = Eigen::Vector3d::Zero();  // eq. 14-15 part of the last avoidTerm()
 
   /// A successor takes the pilot role when the formation's parameters have
   /// been silent for pilot_lost_s times its rank (so successors do not race).

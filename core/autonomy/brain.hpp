@@ -84,9 +84,10 @@ struct Outputs {
   // commanded velocity (what the single-integrator laws call p_dot) and the
   // commanded acceleration.
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero(), v_W = Eigen::Vector3d::Zero(), a_W = Eigen::Vector3d::Zero();
-  // For a follower, the formation law's velocity without its own avoidance
-  // terms: a neighbour feeds it forward (Theorem 3), and one drone's swerve
-  // must not propagate through Omega_ff^-1 to the whole formation.
+  // For a follower, its command without anything of the obstacles (eqs. 14-15
+  // and the safety cap towards obstacle points): a neighbour feeds it forward
+  // (Theorem 3), and one drone's swerve must not propagate through
+  // Omega_ff^-1 to the whole formation. The drone-drone terms stay in it.
   Eigen::Vector3d v_cmd_W = Eigen::Vector3d::Zero();
   bool avoiding = false;
   bool reconfiguring = false;       // the same-wing term (eq. 17) pushed by more than kReconfigurationActive_mps
