@@ -78,8 +78,13 @@ def compared_channels(p):
 
 
 def write_spec(path, reps, duration):
+    # A lockstep barrier that times out (a tick's commands later than 1 s of
+    # wall time: a loaded machine) lets the simulator go on without them, and
+    # the flight is no longer the same: give it room, the comparison is about
+    # isolation, not speed.
     with open(path, "w") as f:
         f.write("sweep:\n  name: test\n  scenario: %s\n  seeds: [1, 2]\n  repetitions: %d\n  duration_s: %g\n"
+                "  set:\n    timing.lockstep_timeout_s: 30\n"
                 % (os.path.join(REPO, "config/scenarios/paper_free_space.yaml"), reps, duration))
 
 
