@@ -501,6 +501,7 @@ struct AgentBrain::Impl {
     formation::ControlOutput c =
         follower->update(in.own.state.p_W, in.own.state.v_W, nbr_scratch,
                          in.affine.valid || have_last_affine ? target.p_W : in.own.state.p_W, in.dt_s, extras);
+    Eigen::Vector3d v_shared = Eigen::Vector3d::Zero();  // what neighbours feed forward (sharedVelocity)
     if (accel) {
       c.a_cmd_W = safeAcceleration(in, c.a_cmd_W, out);
     } else {
@@ -517,16 +518,15 @@ struct AgentBrain::Impl {
       c.a_cmd_W = formFeedForward(v_form, in.dt_s);
       c.v_cmd_W = safeVelocity(in, formation::clampNorm(v_form + u_avoid, spec.control.follower.max_speed_mps), out);
       if (capped) c.a_cmd_W.setZero();
-      v_form_pub = sharedVelocity(in, v_form + u_avoid - u_obstacle_last);
+      v_shared = sharedVelocity(in, v_form + u_avoid - u_obstacle_last);
     }
     vehicleCommand(in, c.v_cmd_W, c.a_cmd_W, accel, altitudeOf(r_i), 0.0, out);
     out.p_W = in.own.state.p_W;
     out.v_W = in.own.state.v_W;
-    out.v_cmd_W = accel ? in.own.state.v_W : v_form_pub;
+    out.v_cmd_W = accel ? in.own.state.v_W : v_shared;
     out.a_W = out.a_des_W;
     out.degraded |= !in.affine.valid;
   }
-  Eigen::Vector3d v_form_pub = Eigen::Vector3d::Zero();
   Eigen::Vector3d u_obstacle_last = Eigen::Vector3d::Zero();  // eq. 14-15 part of the last avoidTerm()
 
   /// A successor takes the pilot role when the formation's parameters have

@@ -34,6 +34,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <iostream>
 #include <map>
 #include <thread>
@@ -167,30 +168,32 @@ int runReport(const Options& o, const std::string& bin, EventLog& ev) {
 
 /// Folds the log audit into metrics.json (written by swarm-report) so every
 /// table made from the run sees whether its log was complete.
-void foldAuditIntoMetrics(const std::string& dir, const nlohmann::json& audit) {
-  const std::string path = dir + "/metrics.json";
-  std::ifstream in(path);
-  if (!in) return;
+/// The run's metrics.json, or nothing when swarm-report left none (or a broken one).
+std::optional<nlohmann::json> readMetrics(const std::string& dir) {
+  std::ifstream in(dir + "/metrics.json");
+  if (!in) return std::nullopt;
   nlohmann::json m;
   try {
     in >> m;
   } catch (...) {
-    return;
+    return std::nullopt;
   }
-  m["log_audit"] = audit;
-  std::ofstream(path + ".tmp") << m.dump(2) << "\n";
+  return m;
+}
+
+void foldAuditIntoMetrics(const std::string& dir, const nlohmann::json& audit) {
+  const std::string path = dir + "/metrics.json";
+  std::optional<nlohmann::json> m = readMetrics(dir);
+  if (!m) return;
+  (*m)["log_audit"] = audit;
+  std::ofstream(path + ".tmp") << m->dump(2) << "\n";
   fs::rename(path + ".tmp", path);
 }
 
 void printSummary(const std::string& dir) {
-  std::ifstream in(dir + "/metrics.json");
-  if (!in) return;
-  nlohmann::json m;
-  try {
-    in >> m;
-  } catch (...) {
-    return;
-  }
+  const std::optional<nlohmann::json> loaded = readMetrics(dir);
+  if (!loaded) return;
+  const nlohmann::json& m = *loaded;
   std::cout << "run: " << dir << "\n";
   for (const char* k : {"agents", "physical_drones", "duration_s", "collisions", "min_interdrone_distance_m",
                         "min_obstacle_clearance_m", "formation_error_max_m", "formation_error_final_m",
