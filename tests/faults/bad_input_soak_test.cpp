@@ -23,13 +23,14 @@ using faulttest::FaultTest;
 
 constexpr int64_t kMessages = 100000;
 // Injected per simulator tick from tick 50 on: 100,000 within 50 s of
-// simulated time if swarm-inject keeps up. A lockstep flight runs faster
-// than one injector can publish (~7,000 messages/s here, the flight slowed to
-// ~400 ticks/s by the load), so the budget carries over: measured, the
-// 100,000 went out by tick ~6,100; the 100 s flight (10,000 ticks) leaves
-// room for a slower injector on a loaded machine.
+// simulated time if swarm-inject keeps up. A lockstep flight can run faster
+// than one injector publishes (measured: ~10,500 messages/s from the
+// injector against a flight of ~1,160 ticks/s, so the 100,000 needed ~9.5 s
+// while a 100 s flight lasted 8.6 s), so the budget carries over and the
+// flight is 200 s (20,000 ticks): twice the wall time the injector needs at
+// the measured rates, whichever of the two a loaded machine slows more.
 constexpr int kPerTick = 20;
-constexpr const char* kDuration = "100";
+constexpr const char* kDuration = "200";
 const std::vector<std::string> kCompared = {"SENSE", "POSE", "CMD", "AFFINE"};
 
 class BadInputSoak : public FaultTest {};
