@@ -27,6 +27,8 @@ int doMain(int argc, char** argv) {
   swarm::bridge::addRealtimeOptions(app, opt.realtime,
                                     "SCHED_FIFO priority (above the agents' so the 1 kHz physics is never preempted by them)");
   app.add_flag("--verbose", opt.verbose, "print every rejected command and event");
+  app.add_flag("--recorder-barrier", opt.recorder_barrier,
+               "lockstep: do not start tick k+1 before the recorder (swarm-record --barrier) holds tick k");
   std::string publish_report;
   app.add_option("--publish-report", publish_report,
                  "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "

@@ -77,6 +77,14 @@ SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt) : sp
                                                 [this](const swarmmsg::agent_pose_t& m, const bridge::RxInfo& rx) {
                                                   return onVirtualPose(m, rx);
                                                 });
+  if (spec_.lockstep && opt_.recorder_barrier) {
+    recorder_.emplace();
+    bus_->subscribe<swarmmsg::recorder_ack_t>(bridge::kRecorderChannel,
+                                              [this](const swarmmsg::recorder_ack_t& m, const bridge::RxInfo&) {
+                                                onRecorderAck(m);
+                                                return true;
+                                              });
+  }
   for (int id : spec_.allIds())
     bus_->subscribe<swarmmsg::agent_status_t>(bridge::statusChannel(id),
                                               [this](const swarmmsg::agent_status_t& m, const bridge::RxInfo& rx) {
@@ -150,6 +158,29 @@ void SimNode::answered(AgentTrack& a, int64_t tick) {
   }
 }
 
+void SimNode::onRecorderAck(const swarmmsg::recorder_ack_t& m) {
+  RecorderTrack& r = *recorder_;
+  r.heard = true;
+  r.sim_tick = std::max(r.sim_tick, m.sim_tick);
+  const size_t n = std::min(m.agent_id.size(), m.answered_tick.size());
+  for (size_t i = 0; i < n; ++i) {
+    int64_t& newest = r.answered[m.agent_id[i]];
+    newest = std::max(newest, m.answered_tick[i]);
+  }
+  r.misses = 0;
+}
+
+bool SimNode::recorderHolds(int64_t k) const {
+  if (!recorder_ || !recorder_->live) return true;
+  if (recorder_->sim_tick < k) return false;
+  for (const auto& [id, a] : agents_) {
+    if (a.cmd_tick < k) continue;  // not answered here either (timed out or lost)
+    const auto it = recorder_->answered.find(id);
+    if (it == recorder_->answered.end() || it->second < k) return false;
+  }
+  return true;
+}
+
 void SimNode::onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo&) {
   auto it = agents_.find(m.agent_id);
   if (it == agents_.end()) return;
@@ -204,9 +235,14 @@ bool SimNode::waitForAgents() {
     }
     publishSimStatus(0, 0);
     bus_->handleUntil(bridge::monoNowNs() + kHeartbeatNs, [] { return bridge::stopRequested(); });
-    bool all = true;
+    bool all = !recorder_ || recorder_->heard;
     for (const auto& kv : agents_) all &= kv.second.ready;
     if (all) return true;
+  }
+  if (recorder_ && !recorder_->heard) {
+    std::cerr << "swarm-sim: the recorder did not answer within " << spec_.timing.start_timeout_s
+              << " s; starting without waiting for it (the log may fall behind)\n";
+    recorder_->live = false;
   }
   for (auto& kv : agents_)
     if (!kv.second.ready) {
@@ -245,13 +281,14 @@ void SimNode::publishTick(int64_t k, double t_s, bool running) {
 }
 
 void SimNode::lockstepBarrier(int64_t k, double t_s) {
-  auto all_in = [&]() {
+  auto agents_in = [&]() {
     for (const auto& kv : agents_) {
       const AgentTrack& a = kv.second;
       if (a.live && a.cmd_tick < k) return false;
     }
     return true;
   };
+  auto all_in = [&]() { return agents_in() && recorderHolds(k); };
   const int64_t deadline = bridge::monoNowNs() + static_cast<int64_t>(spec_.timing.lockstep_timeout_s * 1e9);
   while (!all_in() && !bridge::stopRequested()) {
     const int64_t now = bridge::monoNowNs();
@@ -260,6 +297,15 @@ void SimNode::lockstepBarrier(int64_t k, double t_s) {
     heartbeatIfQuiet(k, t_s);
   }
   if (all_in()) return;
+  if (agents_in() && recorder_ && recorder_->live) {
+    ++recorder_timeouts_;
+    if (++recorder_->misses >= spec_.timing.lockstep_dead_after) {
+      recorder_->live = false;
+      std::cerr << "swarm-sim: the recorder did not hold tick " << k << " for " << recorder_->misses
+                << " barrier timeouts: no longer waiting for it (the log may fall behind)\n";
+    }
+    return;
+  }
   for (auto& kv : agents_) {
     AgentTrack& a = kv.second;
     if (!a.live || a.cmd_tick >= k) continue;
@@ -361,7 +407,8 @@ int SimNode::run() {
   const double wall_s = (bridge::monoNowNs() - start_wall_ns_) * 1e-9;
   std::cerr << "swarm-sim: done: " << now_s_ << " s simulated in " << wall_s << " s wall (x" << (now_s_ / wall_s)
             << "), commands applied " << commands_applied_ << ", rejected " << commands_rejected_ << ", lost "
-            << commands_lost_ << ", barrier timeouts " << barrier_timeouts_ << ", tick cost mean "
+            << commands_lost_ << ", barrier timeouts " << barrier_timeouts_
+            << (recorder_ ? ", recorder timeouts " + std::to_string(recorder_timeouts_) : std::string()) << ", tick cost mean "
             << tick_cost_us_.mean() << " us, max " << tick_cost_us_.max() << " us\n";
   return interrupted ? 130 : 0;
 }

@@ -2,19 +2,23 @@
 // control-tick loop in one of two clocks with one code path.
 //
 //   lockstep  publish tick k, wait until every live physical agent's command
-//             for tick k has arrived (or a timeout, counted), integrate 10 ms,
-//             k+1. Deterministic; as fast as the processes allow.
+//             for tick k has arrived (or a timeout, counted), and with
+//             --recorder-barrier until the recorder's log holds the tick and
+//             those answers (swarm-record), integrate 10 ms, k+1.
+//             Deterministic; as fast as the processes allow.
 //   realtime  publish tick k at t0 + k dt on the wall clock, integrate each
 //             1 ms physics step on its own wall deadline, applying commands as
 //             they arrive.
 //
-// Reads:  SWARM_CMD_<id> (physical drones), SWARM_STATUS_<id> (every agent).
+// Reads:  SWARM_CMD_<id> (physical drones), SWARM_STATUS_<id> (every agent),
+//         SWARM_RECORDER (lockstep with --recorder-barrier).
 // Writes: SWARM_SENSE_<id> (state + range scan), SWARM_TICK, SWARM_EVENT,
 //         SWARM_SIM_STATUS, SWARM_RUN_INFO.
 #pragma once
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +32,7 @@
 #include "swarmmsg/agent_status_t.hpp"
 #include "swarmmsg/command_t.hpp"
 #include "swarmmsg/drone_sense_t.hpp"
+#include "swarmmsg/recorder_ack_t.hpp"
 
 namespace swarm::sim {
 
@@ -35,6 +40,7 @@ struct SimOptions {
   std::string out_dir;               // writes world.bt here (for tools); "" = none
   bridge::RealtimeOptions realtime;
   bool verbose = false;
+  bool recorder_barrier = false;     // lockstep: also wait until swarm-record holds each tick
 };
 
 class SimNode {
@@ -58,11 +64,23 @@ class SimNode {
     int64_t pose_tick = -1, pose_seq = -1;  // virtual agents: newest pose accepted
   };
 
+  // What the recorder's log holds (recorder_ack_t), when it is in the barrier.
+  struct RecorderTrack {
+    bool heard = false;
+    bool live = true;                // the barrier waits for it
+    int misses = 0;                  // consecutive barrier timeouts
+    int64_t sim_tick = -1;
+    std::map<int, int64_t> answered;
+  };
+
   void onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx);
   void onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo& rx);
   /// A virtual agent's pose (lockstep barrier); false when refused (other id, non-finite, stale or replayed).
   bool onVirtualPose(const swarmmsg::agent_pose_t& m, const bridge::RxInfo& rx);
   void answered(AgentTrack& a, int64_t tick);
+  void onRecorderAck(const swarmmsg::recorder_ack_t& m);
+  /// The log holds tick k and every answer to it that this node holds.
+  bool recorderHolds(int64_t k) const;
   bool waitForAgents();
   void publishTick(int64_t k, double t_s, bool running);
   void publishRunEnd(int64_t k, double t_s, bool interrupted);
@@ -81,11 +99,12 @@ class SimNode {
   std::string world_path_;
   dynamics::Airframe airframe_;
   std::map<int, AgentTrack> agents_;
+  std::optional<RecorderTrack> recorder_;  // set with --recorder-barrier in lockstep
   std::vector<simulation::FleetEvent> events_;
   int64_t now_tick_ = 0;
   double now_s_ = 0;
   // counters
-  int64_t commands_applied_ = 0, commands_rejected_ = 0, commands_lost_ = 0, barrier_timeouts_ = 0;
+  int64_t commands_applied_ = 0, commands_rejected_ = 0, commands_lost_ = 0, barrier_timeouts_ = 0, recorder_timeouts_ = 0;
   Histogram tick_cost_us_;
   Histogram tick_late_us_;           // real time: start of each tick's publication after its deadline
   int64_t ticks_overrun_ = 0;

@@ -11,6 +11,7 @@
 //   SWARM_EVENT        sim_event_t     simulator -> tools         on event
 //   SWARM_SIM_STATUS   sim_status_t    simulator -> tools            1 Hz
 //   SWARM_RUN_INFO     run_info_t      simulator -> tools      start + 0.2 Hz
+//   SWARM_RECORDER     recorder_ack_t  swarm-record -> simulator  lockstep, per tick
 #pragma once
 
 #include <optional>
@@ -30,6 +31,7 @@ inline const std::string kTickChannel = "SWARM_TICK";
 inline const std::string kEventChannel = "SWARM_EVENT";
 inline const std::string kSimStatusChannel = "SWARM_SIM_STATUS";
 inline const std::string kRunInfoChannel = "SWARM_RUN_INFO";
+inline const std::string kRecorderChannel = "SWARM_RECORDER";
 
 /// Every channel of a swarm of `num_agents` agents (ids 1..num_agents).
 std::vector<std::string> swarmChannels(int num_agents);

@@ -4,6 +4,7 @@
 #include "swarmmsg/agent_status_t.hpp"
 #include "swarmmsg/drone_sense_t.hpp"
 #include "swarmmsg/range_scan_t.hpp"
+#include "swarmmsg/recorder_ack_t.hpp"
 #include "swarmmsg/run_info_t.hpp"
 #include "swarmmsg/signed_envelope_t.hpp"
 #include "swarmmsg/sim_event_t.hpp"
@@ -109,6 +110,11 @@ bool payloadCountsFit(const std::string& channel, const uint8_t* data, size_t si
   if (hash == swarmmsg::agent_status_t::getHash()) return lastStringFits<swarmmsg::agent_status_t>(c);
   if (hash == swarmmsg::sim_event_t::getHash()) return lastStringFits<swarmmsg::sim_event_t>(c);
   if (hash == swarmmsg::sim_status_t::getHash()) return lastStringFits<swarmmsg::sim_status_t>(c);
+  if (hash == swarmmsg::recorder_ack_t::getHash()) {
+    // wall_utime, sim_tick, messages_written, then num_agents ids (4) and ticks (8)
+    int32_t agents = 0;
+    return c.skip(8 + 8 + 8) && c.count(agents, 4 + 8);
+  }
   // Another type's fingerprint: the decoder rejects it before allocating anything.
   if (hash != swarmmsg::run_info_t::getHash()) return true;
   // utime, scenario_name, scenario_path, world_path, dimension

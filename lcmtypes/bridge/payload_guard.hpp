@@ -26,7 +26,8 @@ namespace swarm::bridge {
 
 /// False when `data` (any channel) is a run_info_t whose strings or declared
 /// num_agents or num_edges, a signed_envelope_t whose payload_size, a
-/// range_scan_t or drone_sense_t whose num_beams or num_nearby, or an
+/// recorder_ack_t whose num_agents, a range_scan_t or drone_sense_t whose
+/// num_beams or num_nearby, or an
 /// agent_status_t, sim_event_t or sim_status_t whose string length is
 /// negative, zero where it counts a '\0', or cannot fit in its `size` bytes
 /// (it must not be decoded); true for everything else (the decoder then

@@ -89,12 +89,9 @@ TEST(Launch, AuthKeyFlagSignsEveryPoseCommandAndAffine) {
   EXPECT_EQ(m["sim_status"]["commands_rejected"].get<int64_t>(), 0);
 }
 
-TEST(Launch, LockstepRunsAreDeterministic) {
-  const std::string a = freshDir("determinism_a"), b = freshDir("determinism_b");
-  for (const std::string& dir : {a, b}) {
-    const RunResult r = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", "8", "--no-report"}, dir);
-    ASSERT_EQ(r.exit_code, 0) << r.output;
-  }
+// Every channel of the flight in `a` equals the one in `b`, message for
+// message; returns how many channels were compared.
+int expectSameFlight(const std::string& a, const std::string& b) {
   const auto pa = channelPayloads(a + "/swarm.lcmlog"), pb = channelPayloads(b + "/swarm.lcmlog");
   int compared = 0;
   for (const auto& [channel, payloads] : pa) {
@@ -103,12 +100,40 @@ TEST(Launch, LockstepRunsAreDeterministic) {
     if (channel.rfind("SWARM_", 0) != 0 || channel.find("STATUS") != std::string::npos || channel == "SWARM_TICK" ||
         channel == "SWARM_RUN_INFO")
       continue;
-    ASSERT_TRUE(pb.count(channel)) << channel;
-    ASSERT_EQ(payloads.size(), pb.at(channel).size()) << channel;
-    for (size_t i = 0; i < payloads.size(); ++i) ASSERT_EQ(payloads[i], pb.at(channel)[i]) << channel << " message " << i;
+    EXPECT_TRUE(pb.count(channel)) << channel;
+    if (!pb.count(channel)) continue;
+    EXPECT_EQ(payloads.size(), pb.at(channel).size()) << channel;
+    for (size_t i = 0; i < std::min(payloads.size(), pb.at(channel).size()); ++i)
+      if (payloads[i] != pb.at(channel)[i]) {
+        ADD_FAILURE() << channel << " message " << i << " differs";
+        break;
+      }
     ++compared;
   }
-  EXPECT_GE(compared, 7 + 5 + 5 + 1);  // poses, commands, sense (state + scan), affine
+  return compared;
+}
+
+TEST(Launch, LockstepRunsAreDeterministic) {
+  const std::string a = freshDir("determinism_a"), b = freshDir("determinism_b");
+  for (const std::string& dir : {a, b}) {
+    const RunResult r = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", "8", "--no-report"}, dir);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_GE(expectSameFlight(a, b), 7 + 5 + 5 + 1);  // poses, commands, sense (state + scan), affine
+}
+
+// The recorder in the barrier (swarm-record) only makes the simulator wait
+// for the log: the flight is the one recorded by lcm-logger outside it.
+TEST(Launch, RecorderBarrierLeavesTheFlightUnchanged) {
+  const std::string a = freshDir("recorder_barrier"), b = freshDir("recorder_outside");
+  const RunResult ra = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", "8", "--no-report"}, a);
+  ASSERT_EQ(ra.exit_code, 0) << ra.output;
+  EXPECT_NE(ra.output.find("in the lockstep barrier"), std::string::npos) << ra.output;
+  const RunResult rb = runLaunch(
+      {source(kScenario), "--mode", "lockstep", "--duration", "8", "--no-report", "--no-recorder-barrier"}, b);
+  ASSERT_EQ(rb.exit_code, 0) << rb.output;
+  EXPECT_NE(rb.output.find("queue shim"), std::string::npos) << rb.output;
+  EXPECT_GE(expectSameFlight(a, b), 7 + 5 + 5 + 1);
 }
 
 TEST(Launch, CtrlCStopsEverything) {

@@ -1,9 +1,10 @@
 // The run's log is complete whatever else is installed (issue 13), tested as
 // users run it: with PyPI's `lcm` installed (CI does, .ci/run), LCM 1.5's own
-// lcm-logger comes first on PATH; swarm-launch must record with the logger of
-// the LCM the build links (bridge/lcm_tools.hpp), refuse a recorder that
-// cannot take the queue shim before any process starts, and audit the log on
-// every channel against what every process reports having published.
+// lcm-logger comes first on PATH; swarm-launch must record a lockstep run with
+// the project's recorder in the barrier (tools/record, the liblcm the build
+// links), never a tool from PATH, refuse a stock recorder that cannot take the
+// queue shim before any process starts, and audit the log on every channel
+// against what every process reports having published.
 //
 // The flight: the paper's 7 agents in lockstep for kDuration_s beside a
 // CPU-busy process, the shadowing logger (when installed) first on PATH.
@@ -120,12 +121,14 @@ TEST(LogAudit, PaperSevenLockstepLogCompleteOnEveryChannel) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("log complete"), std::string::npos) << r.output;
 
-  // The recorder was the build's, recorded in the run's metadata.
+  // The recorder was the project's, in the lockstep barrier, on the liblcm
+  // the build links: recorded in the run's metadata.
   bool saw_recorder = false;
   for (const nlohmann::json& e : events(dir)) {
     if (e.value("kind", "") != "recorder") continue;
     saw_recorder = true;
-    EXPECT_EQ(e.value("recorder", ""), lcm_tools::kLogger);
+    EXPECT_EQ(fs::path(e.value("recorder", "")).filename(), "swarm-record");
+    EXPECT_TRUE(e.value("in_barrier", false));
     EXPECT_EQ(e.value("lcm_version", ""), lcm_tools::kVersion);
     EXPECT_EQ(realPath(e.value("liblcm", "")), realPath(lcm_tools::kLibrary));
   }

@@ -72,6 +72,8 @@ struct Options {
   bool no_report = false;
   int logger_nice = 5;
   std::string recorder = swarm::bridge::lcm_tools::kLogger;
+  bool recorder_given = false;      // --recorder: record with that lcm-logger, never in the barrier
+  bool no_recorder_barrier = false;
   bool allow_incomplete_log = false;
   bool quiet = false;
   std::string bin_dir;
@@ -225,10 +227,15 @@ int doMain(int argc, char** argv) {
                  "niceness of lcm-logger (default 5: it yields to the simulator and agents, and catches up in "
                  "batches; negative values need privilege)")
       ->check(CLI::Range(-20, 19));
-  app.add_option("--recorder", o.recorder,
-                 "absolute path of the lcm-logger to record with (default: the one of the LCM the build links, " +
-                     std::string(swarm::bridge::lcm_tools::kLogger) +
-                     "); it must load that liblcm, or the launch stops before any process starts");
+  CLI::Option* recorder_opt = app.add_option(
+      "--recorder", o.recorder,
+      "record with this lcm-logger (absolute path; default in real time: the one of the LCM the build links, " +
+          std::string(swarm::bridge::lcm_tools::kLogger) +
+          "; in lockstep the default is swarm-record in the barrier); it must load that liblcm, or the launch "
+          "stops before any process starts");
+  app.add_flag("--no-recorder-barrier", o.no_recorder_barrier,
+               "lockstep: record with lcm-logger outside the barrier (the simulator does not wait for the log; "
+               "for comparison)");
   app.add_flag("--allow-incomplete-log", o.allow_incomplete_log,
                "exit 0 even when the log misses published messages (runs that drop packets on purpose); the run "
                "is still reported incomplete");
@@ -243,6 +250,7 @@ int doMain(int argc, char** argv) {
   app.add_option("--host-prefix", o.host_prefix, "name prefix of the host namespaces under /run/netns");
   app.add_option("--sim-netns", o.sim_netns, "run the simulator in this network namespace (default: the launcher's)");
   CLI11_PARSE(app, argc, argv);
+  o.recorder_given = recorder_opt->count() > 0;
 
   swarm::bridge::installStopHandlers();
   const std::string bin = o.bin_dir.empty() ? selfDir() : o.bin_dir;
@@ -256,11 +264,17 @@ int doMain(int argc, char** argv) {
     return 2;
   }
   if (o.restart_delay_s) plan.restart_delay_s = *o.restart_delay_s;
-  // The recorder must be able to take the queue shim, or the log drops
-  // bursts: refuse before anything starts.
+  // Lockstep records with the project's recorder in the barrier (the log
+  // holds every tick before the next one starts: swarm-record); real time,
+  // or on request, with the stock lcm-logger of the linked LCM, which must be
+  // able to take the queue shim or the log drops bursts. Refuse before
+  // anything starts.
+  const bool recorder_barrier = plan.mode == "lockstep" && !o.no_recorder_barrier && !o.recorder_given;
+  if (recorder_barrier) o.recorder = bin + "/swarm-record";
   const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
   const swarm::launch::RecorderCheck recorder =
-      swarm::launch::checkRecorder(o.recorder, swarm::bridge::lcm_tools::kLibrary, shim);
+      recorder_barrier ? swarm::launch::checkProjectRecorder(o.recorder, swarm::bridge::lcm_tools::kLibrary)
+                       : swarm::launch::checkRecorder(o.recorder, swarm::bridge::lcm_tools::kLibrary, shim);
   if (!recorder.problem.empty()) {
     std::cerr << "swarm-launch: cannot record the run: " << recorder.problem << "\n";
     return 5;
@@ -280,9 +294,10 @@ int doMain(int argc, char** argv) {
                       std::to_string(plan.duration_s) + " s, url " + plan.lcm_url + ", out " + o.out_dir);
   ev.note("recorder",
           std::string("recorder ") + o.recorder + " (LCM " + swarm::bridge::lcm_tools::kVersion + ", loads " +
-              recorder.liblcm_loaded + ", queue shim " + shim + ")",
+              recorder.liblcm_loaded + (recorder_barrier ? ", in the lockstep barrier)" : ", queue shim " + shim + ")"),
           {{"recorder", o.recorder}, {"lcm_version", swarm::bridge::lcm_tools::kVersion},
-           {"liblcm", recorder.liblcm_loaded}, {"queue_shim", shim}});
+           {"liblcm", recorder.liblcm_loaded}, {"queue_shim", recorder_barrier ? "" : shim},
+           {"in_barrier", recorder_barrier}});
 
   // 2. Common arguments so every process loads the same scenario, and the
   // formation with the stress designed once here (a large formation takes
@@ -302,23 +317,32 @@ int doMain(int argc, char** argv) {
 
   Supervisor sup;
   const std::string processes = o.out_dir + "/processes.json";
+  const std::string log_path = o.out_dir + "/swarm.lcmlog";
   try {
-    // The stock logger keeps LCM's default subscription queue of 30 messages
-    // and drops the rest silently when its thread is descheduled during a
-    // burst: preload the shim that raises it (lcm_queue_shim.c). With that
-    // deep queue the recorder can lag, so it yields the CPU (niceness 5) to
-    // the simulator and the agents, whose deadlines matter, and catches up in
-    // batches, which also costs it fewer wake-ups per message. Not more:
-    // at 10 it lagged so far that its socket-by-socket reads reordered the
-    // log across channels (6,372 messages behind their tick in a 150 s
-    // lockstep run). Measured in docs/PERFORMANCE.md ("The recorder's priority").
-    ChildSpec logger{"logger",
-                     {o.recorder, "-q", "--lcm-url=" + plan.lcm_url, o.out_dir + "/swarm.lcmlog"},
-                     o.out_dir + "/logs/logger.log",
-                     2 /*SIGINT: lcm-logger flushes and closes the log*/,
-                     o.logger_nice};
-    logger.env.emplace_back("LD_PRELOAD", shim);
-    sup.start(logger);
+    if (recorder_barrier) {
+      // On the lockstep critical path: at normal priority, with no queue
+      // limit (the barrier bounds how far it can fall behind).
+      std::vector<std::string> argv{o.recorder, "-q", "--barrier", "--out", log_path};
+      argv.insert(argv.end(), common.begin(), common.end());
+      sup.start(ChildSpec{"logger", argv, o.out_dir + "/logs/logger.log", 2 /*SIGINT: writes what is queued*/, 0});
+    } else {
+      // The stock logger keeps LCM's default subscription queue of 30 messages
+      // and drops the rest silently when its thread is descheduled during a
+      // burst: preload the shim that raises it (lcm_queue_shim.c). With that
+      // deep queue the recorder can lag, so it yields the CPU (niceness 5) to
+      // the simulator and the agents, whose deadlines matter, and catches up in
+      // batches, which also costs it fewer wake-ups per message. Not more:
+      // at 10 it lagged so far that its socket-by-socket reads reordered the
+      // log across channels (6,372 messages behind their tick in a 150 s
+      // lockstep run). Measured in docs/PERFORMANCE.md ("The recorder's priority").
+      ChildSpec logger{"logger",
+                       {o.recorder, "-q", "--lcm-url=" + plan.lcm_url, o.out_dir + "/swarm.lcmlog"},
+                       o.out_dir + "/logs/logger.log",
+                       2 /*SIGINT: lcm-logger flushes and closes the log*/,
+                       o.logger_nice};
+      logger.env.emplace_back("LD_PRELOAD", shim);
+      sup.start(logger);
+    }
   } catch (const std::exception& e) {
     ev.note("error", e.what());
     return 5;
@@ -371,6 +395,7 @@ int doMain(int argc, char** argv) {
   sim_argv.push_back(o.out_dir);
   sim_argv.push_back("--publish-report");
   sim_argv.push_back(reportFor("sim"));
+  if (recorder_barrier) sim_argv.push_back("--recorder-barrier");
   sim_argv.insert(sim_argv.end(), o.sim_args.begin(), o.sim_args.end());
   if (o.hosts > 0 || !o.sim_netns.empty()) {
     nlohmann::json where = nlohmann::json::object();

@@ -22,4 +22,8 @@ struct RecorderCheck {
 /// the resolved liblcm by real path.
 RecorderCheck checkRecorder(const std::string& recorder, const std::string& liblcm, const std::string& shim);
 
+/// The project's recorder (swarm-record): executable, and it loads `liblcm`
+/// (it needs no shim: it sets its own queues).
+RecorderCheck checkProjectRecorder(const std::string& recorder, const std::string& liblcm);
+
 }  // namespace swarm::launch
