@@ -37,6 +37,7 @@ SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt) : sp
   fc.disturbance.max_force_N = spec_.disturbance.max_force_N;
   fc.disturbance.period_s = spec_.disturbance.period_s;
   fc.disturbance.horizontal_only = spec_.formation.dimension == 2;
+  fc.planar = spec_.formation.dimension == 2;
   fc.seed = spec_.seed;
   fleet_ = std::make_unique<simulation::Fleet>(fc, airframe_, starts, world_, spec_.sensor);
   latency_ = std::make_unique<CommandLatency>(fleet_->size());

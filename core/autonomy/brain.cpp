@@ -42,6 +42,9 @@ constexpr double kBlockedMinSpeed_mps = 0.3;
 // planner (a 2D formation flies at one altitude).
 constexpr double kPlannerSliceHalf_m = 0.3;
 constexpr double kSlideSpeed_mps = 1.0;
+// A 2D formation: a failed drone counts as an obstacle only while it is
+// within this height of the drone (one that has landed below is passed over).
+constexpr double kFailedObstacleHeight_m = 1.0;
 
 formation::AffineState extrapolate(const formation::AffineState& s, double tau) {
   tau = std::clamp(tau, 0.0, kMaxExtrapolation_s);
@@ -103,6 +106,17 @@ struct AgentBrain::Impl {
   bool has_v_prev = false;
   std::vector<formation::LeaderNeighbourState> leader_scratch;
   std::vector<formation::NearbyDrone> nearby_scratch;
+  std::vector<Eigen::Vector3d> failed_scratch;  // closest body points of failed drones seen
+
+  /// A drone seen nearby that is a neighbour whose poses have stopped (its
+  /// agent died or lost the bus: its drone is in failsafe). A neighbour not
+  /// yet heard from (tick < 0, at start) is not failed.
+  bool failedNeighbour(const Inputs& in, const SeenDrone& d) const {
+    if (dim == 2 && std::abs(d.p_W.z() - in.own.state.p_W.z()) > kFailedObstacleHeight_m) return false;
+    for (const NeighbourPose& nb : in.neighbours)
+      if (nb.id == d.id) return !nb.fresh && nb.tick >= 0;
+    return false;
+  }
   std::map<int, bool> neighbour_was_fresh, neighbour_rejoining;  // see kRejoinTolerance_m
 
   /// Whether neighbour `n` (whose affine target is p_star_W) is used as it
@@ -229,9 +243,18 @@ struct AgentBrain::Impl {
     u_obstacle_last.setZero();
     if (!avoidance || !in.own.valid) return Eigen::Vector3d::Zero();
     nearby_scratch.clear();
+    failed_scratch.clear();
     const int wing_i = spec.formation.wing[static_cast<size_t>(id - 1)];
     for (const SeenDrone& d : in.nearby) {
       if (d.id < 1 || d.id > spec.numAgents() || d.id == id) continue;
+      if (failedNeighbour(in, d)) {
+        // It no longer flies itself, so it does not take its half of the gap:
+        // an obstacle, its closest body point what a range sensor would return.
+        Eigen::Vector3d towards_me = formation::maskToDimension(in.own.state.p_W - d.p_W, dim);
+        const double n = towards_me.norm();
+        if (n > 1e-9) failed_scratch.push_back(d.p_W + towards_me / n * std::min(airframe.body_radius_m, n));
+        continue;
+      }
       formation::NearbyDrone n;
       n.id = d.id;
       n.p_W = d.p_W;
@@ -242,7 +265,7 @@ struct AgentBrain::Impl {
       n.desired_distance_m = formation::maskToDimension(dr, dim).norm();
       nearby_scratch.push_back(n);
     }
-    const auto o = avoidance->compute(in.own.state.p_W, in.own.state.v_W, in.hits, nearby_scratch);
+    const auto o = avoidance->compute(in.own.state.p_W, in.own.state.v_W, in.hits, nearby_scratch, failed_scratch);
     out.avoiding = o.u_obstacle_W.squaredNorm() > 1e-12 || o.u_collision_W.squaredNorm() > 1e-12;
     out.reconfiguring = o.u_reconfiguration_W.norm() > kReconfigurationActive_mps;
     u_obstacle_last = o.u_obstacle_W;

@@ -19,6 +19,8 @@ struct InProcessSwarm::Impl {
   std::vector<std::unique_ptr<AgentBrain>> brains;  // index id-1
   std::vector<Outputs> last;                        // outputs of the previous tick, index id-1
   std::vector<bool> has_last;
+  std::vector<int64_t> last_tick;  // per agent: the tick of its last pose
+  std::vector<bool> stopped;       // per agent: stopAgent() was called
   AffineInput affine;
   int64_t k = 0;
   std::vector<world::BeamReading> beams;
@@ -39,11 +41,14 @@ struct InProcessSwarm::Impl {
     fc.disturbance.max_force_N = spec.disturbance.max_force_N;
     fc.disturbance.period_s = spec.disturbance.period_s;
     fc.disturbance.horizontal_only = spec.formation.dimension == 2;
+    fc.planar = spec.formation.dimension == 2;
     fc.seed = spec.seed;
     fleet = std::make_unique<simulation::Fleet>(fc, airframe, starts, world, spec.sensor);
     for (int id : spec.allIds()) brains.push_back(std::make_unique<AgentBrain>(spec, stress, airframe, id));
     last.resize(brains.size());
     has_last.assign(brains.size(), false);
+    last_tick.assign(brains.size(), -1);
+    stopped.assign(brains.size(), false);
   }
 
   SwarmSample step() {
@@ -56,6 +61,11 @@ struct InProcessSwarm::Impl {
     for (size_t i = 0; i < brains.size(); ++i) {
       AgentBrain& b = *brains[i];
       const int id = static_cast<int>(i) + 1;
+      if (stopped[i]) {
+        now[i] = last[i];  // its last pose is what its neighbours hold
+        now[i].has_affine = now[i].has_command = false;
+        continue;
+      }
       Inputs in;
       in.tick = k;
       in.t_s = t;
@@ -83,8 +93,8 @@ struct InProcessSwarm::Impl {
         np.id = j;
         if (has_last[static_cast<size_t>(j - 1)]) {
           const Outputs& o = last[static_cast<size_t>(j - 1)];
-          np.fresh = true;
-          np.tick = k - 1;
+          np.tick = last_tick[static_cast<size_t>(j - 1)];
+          np.fresh = (k - np.tick) * dt <= spec.timing.neighbour_stale_s;
           np.p_W = o.p_W;
           np.v_W = o.v_W;
           np.v_cmd_W = o.v_cmd_W;
@@ -146,6 +156,8 @@ struct InProcessSwarm::Impl {
     events.clear();
     last = now;
     has_last.assign(brains.size(), true);
+    for (size_t i = 0; i < brains.size(); ++i)
+      if (!stopped[i]) last_tick[i] = k;
     affine = next_affine;
     ++k;
     return sample;
@@ -163,6 +175,8 @@ Eigen::Vector3d InProcessSwarm::position(int id) const {
   if (idx >= 0) return impl_->fleet->view(idx).state.p_W;
   return impl_->last[static_cast<size_t>(id - 1)].p_W;
 }
+
+void InProcessSwarm::stopAgent(int id) { impl_->stopped.at(static_cast<size_t>(id - 1)) = true; }
 
 const Outputs& InProcessSwarm::outputs(int id) const { return impl_->last[static_cast<size_t>(id - 1)]; }
 

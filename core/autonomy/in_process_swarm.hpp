@@ -39,6 +39,10 @@ class InProcessSwarm {
   Eigen::Vector3d target(int id) const;
   /// What agent `id`'s brain output at the last step.
   const Outputs& outputs(int id) const;
+  /// Agent `id` stops from the next step on, as a killed process: no more
+  /// commands (its drone goes failsafe) and no more poses (its neighbours see
+  /// its last one go stale after timing.neighbour_stale_s).
+  void stopAgent(int id);
 
  private:
   struct Impl;

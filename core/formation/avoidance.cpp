@@ -125,10 +125,17 @@ int AvoidanceTerms::groupHits(const Eigen::Vector3d& p_i, const std::vector<Rang
 
 AvoidanceTerms::Output AvoidanceTerms::compute(const Eigen::Vector3d& p_i, const Eigen::Vector3d& v_i,
                                                const std::vector<RangeHit>& hits,
-                                               const std::vector<NearbyDrone>& nearby) {
+                                               const std::vector<NearbyDrone>& nearby,
+                                               const std::vector<Eigen::Vector3d>& failed_W) {
   Output out;
   if (!p_i.allFinite() || !v_i.allFinite()) return out;
-  out.obstacle_groups = groupHits(p_i, hits);
+  groupHits(p_i, hits);
+  const Eigen::Vector3d p = maskToDimension(p_i, dimension_);
+  for (const Eigen::Vector3d& f : failed_W) {
+    const Eigen::Vector3d q = maskToDimension(f, dimension_);
+    if (f.allFinite() && (p - q).norm() < gains_.sensing_radius_m) closest_.push_back(q);
+  }
+  out.obstacle_groups = static_cast<int>(closest_.size());
   for (const Eigen::Vector3d& q : closest_) out.u_obstacle_W += obstacleRepulsion(gains_, p_i, q, dimension_);
   for (const NearbyDrone& other : nearby) {
     if (other.id == self_id_ || !other.p_W.allFinite() || !other.v_W.allFinite()) continue;

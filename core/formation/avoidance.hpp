@@ -107,9 +107,11 @@ class AvoidanceTerms {
   AvoidanceTerms(AvoidanceGains gains, int dimension, int self_id, int expected_hits = 256);
 
   /// p_i, v_i: own state [m], [m/s]; hits: this tick's range returns (any order; non-finite
-  /// points are skipped); nearby: drones seen this tick (non-finite entries skipped).
+  /// points are skipped); nearby: drones seen this tick (non-finite entries skipped);
+  /// failed_W: the closest body points of drones that no longer fly themselves (a
+  /// drone in failsafe does not give way), each an obstacle of its own.
   Output compute(const Eigen::Vector3d& p_i, const Eigen::Vector3d& v_i, const std::vector<RangeHit>& hits,
-                 const std::vector<NearbyDrone>& nearby);
+                 const std::vector<NearbyDrone>& nearby, const std::vector<Eigen::Vector3d>& failed_W = {});
 
   /// Closest point of each obstacle group of the last compute() (eq. 15's p_o,h).
   const std::vector<Eigen::Vector3d>& obstaclePoints() const { return closest_; }

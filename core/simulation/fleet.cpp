@@ -123,6 +123,23 @@ void Fleet::enterFailsafe(Drone& d, DroneMode mode, double t_s, std::vector<Flee
   events.push_back(e);
 }
 
+Eigen::Vector3d Fleet::asideVelocity(const Drone& d) const {
+  const double r = cfg_.failsafe_aside_radius_m;
+  const Eigen::Vector3d& p = d.vehicle.state().p_W;
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  if (r <= 0 || cfg_.failsafe_aside_speed_mps <= 0) return v;
+  for (const Drone& o : drones_) {
+    if (&o == &d || o.mode != DroneMode::Flying) continue;
+    Eigen::Vector3d away = p - o.vehicle.state().p_W;
+    if (cfg_.planar) away.z() = 0;
+    const double dist = away.norm();
+    if (dist >= r || dist < 1e-6) continue;
+    // Full speed at contact, nothing at the radius.
+    v += away / dist * ((r - dist) / r);
+  }
+  return v.norm() > 1.0 ? v.normalized() * cfg_.failsafe_aside_speed_mps : v * cfg_.failsafe_aside_speed_mps;
+}
+
 void Fleet::step(double t_s, double dt_s, std::vector<FleetEvent>& events) {
   for (Drone& d : drones_) {
     const double since_cmd = t_s - d.last_cmd_s;
@@ -144,20 +161,27 @@ void Fleet::step(double t_s, double dt_s, std::vector<FleetEvent>& events) {
         break;
     }
     const dynamics::VehicleState& s = d.vehicle.state();
-    if (d.mode == DroneMode::FailsafeHover) {
-      if (!d.hold_latched) {
-        // Braking: a target at the drone itself leaves only the velocity term, towards rest.
-        d.hold_p_W = s.p_W;
-        d.hold_latched = s.v_W.norm() < kHoldLatchSpeed_mps;
+    if (d.mode == DroneMode::FailsafeHover || d.mode == DroneMode::FailsafeLand) {
+      // The hold point moves with the step aside, fed forward so that the
+      // hold controller follows it without lag.
+      const Eigen::Vector3d v_aside = asideVelocity(d);
+      d.hold_p_W += v_aside * dt_s;
+      if (d.mode == DroneMode::FailsafeHover) {
+        if (!d.hold_latched) {
+          // Braking: a target at the drone itself leaves only the velocity term, towards rest.
+          d.hold_p_W = s.p_W;
+          d.hold_latched = s.v_W.norm() < kHoldLatchSpeed_mps;
+        }
+        d.vehicle.setSetpoint(
+            d.hold.update(d.hold_p_W, dynamics::YawSetpoint{dynamics::yawOf(s.q_WB), 0}, s, dt_s, v_aside));
+      } else {
+        // Descend at land_speed over the hold point: a moving position target
+        // keeps the descent rate bounded whatever the gains.
+        Eigen::Vector3d target = d.hold_p_W;
+        target.z() = std::max(-0.2, s.p_W.z() - cfg_.land_speed_mps * 0.5);
+        d.vehicle.setSetpoint(d.hold.update(target, dynamics::YawSetpoint{dynamics::yawOf(s.q_WB), 0}, s, dt_s,
+                                            v_aside + Eigen::Vector3d(0, 0, -cfg_.land_speed_mps)));
       }
-      d.vehicle.setSetpoint(d.hold.update(d.hold_p_W, dynamics::YawSetpoint{dynamics::yawOf(s.q_WB), 0}, s, dt_s));
-    } else if (d.mode == DroneMode::FailsafeLand) {
-      // Descend at land_speed over the hold point: a moving position target
-      // keeps the descent rate bounded whatever the gains.
-      Eigen::Vector3d target = d.hold_p_W;
-      target.z() = std::max(-0.2, s.p_W.z() - cfg_.land_speed_mps * 0.5);
-      d.vehicle.setSetpoint(d.hold.update(target, dynamics::YawSetpoint{dynamics::yawOf(s.q_WB), 0}, s, dt_s,
-                                          Eigen::Vector3d(0, 0, -cfg_.land_speed_mps)));
     }
     d.vehicle.step(dt_s, d.disturbance.force_W(t_s));
   }

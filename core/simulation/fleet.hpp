@@ -40,6 +40,12 @@ struct FleetConfig {
   double land_speed_mps = 0.5;         // [m/s] failsafe descent speed
   int max_command_age_ticks = 50;      // a command computed for an older tick is stale
   double detect_range_m = 2.0;         // [m] relative sensing of other drones
+  // A drone in failsafe steps aside from drones that come closer than this
+  // (its own relative sensing), at most at aside_speed: it no longer flies
+  // itself, but it need not stand in the way of those that still do.
+  double failsafe_aside_radius_m = 1.2;  // [m] centre to centre
+  double failsafe_aside_speed_mps = 1.0; // [m/s]
+  bool planar = false;                 // a 2D formation: failsafe moves stay horizontal
   DisturbanceConfig disturbance;
   uint64_t seed = 1;
 };
@@ -134,6 +140,9 @@ class Fleet {
     Disturbance disturbance;
   };
   void enterFailsafe(Drone& d, DroneMode mode, double t_s, std::vector<FleetEvent>& events);
+  /// The velocity with which failsafe drone `d` steps aside from the drones
+  /// still flying within failsafe_aside_radius_m (zero when none).
+  Eigen::Vector3d asideVelocity(const Drone& d) const;
 
   FleetConfig cfg_;
   dynamics::Airframe airframe_;

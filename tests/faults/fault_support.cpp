@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -106,6 +107,50 @@ ErrorSeries ErrorSeries::read(const std::string& run_dir, const std::string& col
     s.samples.emplace_back(std::stod(f[0]), std::stod(f[col]));
   }
   return s;
+}
+
+PositionTrack PositionTrack::read(const std::string& run_dir) {
+  PositionTrack track;
+  std::ifstream in(run_dir + "/positions.csv");
+  std::string line;
+  if (!std::getline(in, line)) return track;  // header: t_s,id,role,x_m,y_m,z_m,...
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = splitCsv(line);
+    if (f.size() < 6 || f[3].empty()) continue;
+    track.by_id[std::stoi(f[1])].push_back({std::stod(f[0]), {std::stod(f[3]), std::stod(f[4]), std::stod(f[5])}});
+  }
+  return track;
+}
+
+std::optional<Eigen::Vector3d> PositionTrack::at(int id, double t_s) const {
+  const auto it = by_id.find(id);
+  if (it == by_id.end()) return std::nullopt;
+  for (const Sample& s : it->second)
+    if (s.t_s >= t_s) return s.p_W;
+  return std::nullopt;
+}
+
+std::pair<double, double> PositionTrack::closest(int a, int b, double from_s, double to_s) const {
+  std::pair<double, double> best{std::numeric_limits<double>::infinity(), -1.0};
+  if (!by_id.count(a) || !by_id.count(b)) return best;
+  const auto& sb = by_id.at(b);
+  size_t j = 0;
+  for (const Sample& s : by_id.at(a)) {
+    if (s.t_s < from_s || s.t_s > to_s) continue;
+    while (j + 1 < sb.size() && sb[j].t_s < s.t_s) ++j;  // samples of one tick share t_s
+    if (j >= sb.size() || std::abs(sb[j].t_s - s.t_s) > 1e-6) continue;
+    const double d = (s.p_W - sb[j].p_W).norm();
+    if (d < best.first) best = {d, s.t_s};
+  }
+  return best;
+}
+
+double PositionTrack::farthestHorizontal(int id, const Eigen::Vector3d& from_W, double from_s, double to_s) const {
+  double far = 0;
+  if (!by_id.count(id)) return far;
+  for (const Sample& s : by_id.at(id))
+    if (s.t_s >= from_s && s.t_s <= to_s) far = std::max(far, (s.p_W - from_W).head<2>().norm());
+  return far;
 }
 
 double ErrorSeries::settledAfter(double after_s, double tol_m, double hold_s, double min_tail_s) const {

@@ -9,6 +9,11 @@
 // whatever it leaves running die with it.
 #pragma once
 
+#include <Eigen/Core>
+
+#include <map>
+#include <optional>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -65,6 +70,22 @@ struct ErrorSeries {
   double settledAfter(double after_s, double tol_m, double hold_s, double min_tail_s = 1.0) const;
   /// Largest error in [from_s, to_s] (-1 without samples).
   double maxIn(double from_s, double to_s) const;
+};
+
+/// Every drone's position over time from DIR/positions.csv (swarm-report).
+struct PositionTrack {
+  struct Sample {
+    double t_s;
+    Eigen::Vector3d p_W;
+  };
+  std::map<int, std::vector<Sample>> by_id;
+  static PositionTrack read(const std::string& run_dir);
+  /// The position of `id` at the first sample at or after t_s (nullopt: none).
+  std::optional<Eigen::Vector3d> at(int id, double t_s) const;
+  /// The closest approach of drones a and b in [from_s, to_s] (distance [m], time [s]).
+  std::pair<double, double> closest(int a, int b, double from_s, double to_s) const;
+  /// The largest horizontal distance of `id` from `from_W` in [from_s, to_s].
+  double farthestHorizontal(int id, const Eigen::Vector3d& from_W, double from_s, double to_s) const;
 };
 
 /// DIR/launch_events.jsonl, one object per line.

@@ -131,6 +131,66 @@ TEST_F(ProcessFaults, KilledFollowerFailsafesRestartsAndRejoins) {
             (rejoined > 0 ? fmt(rejoined, 1) + " s" : std::string("never")) + ".");
 }
 
+// A failed drone is an obstacle: follower 4 flies at the front of its row,
+// 1.5 m ahead of follower 6 in the same lane. Killed while the formation
+// cruises at 2 m/s, its drone stops (failsafe hover, then land) right in 6's
+// path. Follower 6 must go around it: the failed drone is still sensed, and
+// a neighbour whose poses stopped is avoided as an obstacle (it no longer
+// gives way: AgentBrain::failedNeighbour). The failsafe drone also steps
+// aside from a drone that comes within its radius (fleet.hpp; unit-tested in
+// tests/simulation): reported here, not required, since 6 may never get that
+// close.
+TEST_F(ProcessFaults, KilledFrontFollowerIsAvoided) {
+  constexpr int kVictim = 4, kBehind = 6;
+  constexpr double kKill_s = 9.0, kDuration_s = 18.0;
+  describe("front follower killed in the path of the one behind",
+           "kill -9 agent " + std::to_string(kVictim) + " (front of its row, drone " + std::to_string(kBehind) +
+               " 1.5 m behind) at t=" + fmt(kKill_s, 1) + " s while cruising at 2 m/s; no restart");
+  const std::string dir = freshDir("fault_kill_front_follower"), url = lcmUrl(0);
+  const pid_t launcher = startLaunch({source(kScenario), "--mode", "realtime", "--duration", fmt(kDuration_s, 0),
+                                      "--lcm-url", url, "--no-restart", "--quiet"},
+                                     dir, dir + ".launch.txt");
+  const double killed_s = killAt(dir, "agent-" + std::to_string(kVictim), kKill_s, url);
+  ASSERT_GT(killed_s, 0) << "could not kill the agent at t=" << kKill_s;
+  ASSERT_EQ(waitChild(launcher, 180.0), 0) << "the run goes on without the follower and completes";
+  EXPECT_TRUE(waitNoProcesses("swarm-", 5.0));
+
+  const nlohmann::json m = readJson(dir + "/metrics.json");
+  takeMetrics(m);
+  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  // The failsafe that follows the kill (a loaded machine can also delay a
+  // command past command_timeout_s before it).
+  double t_hover = -1;
+  for (const EventStamp& e : tl.eventsOf(swarmmsg::sim_event_t::KIND_FAILSAFE_HOVER, kVictim))
+    if (e.msg.utime * 1e-6 >= killed_s - 0.2) {
+      t_hover = e.msg.utime * 1e-6;
+      break;
+    }
+  ASSERT_GT(t_hover, 0) << "drone " << kVictim << " went to failsafe hover after the kill";
+
+  const PositionTrack track = PositionTrack::read(dir);
+  const auto p_hover = track.at(kVictim, t_hover);
+  ASSERT_TRUE(p_hover);
+  const auto [closest_m, closest_t] = track.closest(kVictim, kBehind, t_hover, kDuration_s);
+  // The row behind really was headed for it: 6 passes the point where 4 stopped.
+  const auto p_behind_end = track.at(kBehind, kDuration_s - 0.5);
+  ASSERT_TRUE(p_behind_end);
+  EXPECT_GT(p_behind_end->x(), p_hover->x() + 2.0) << "drone " << kBehind << " flew past the failed drone";
+  // Moved from where it came to rest (it brakes from cruise speed first).
+  const auto p_rest = track.at(kVictim, t_hover + 1.0);
+  ASSERT_TRUE(p_rest);
+  const double aside_m = track.farthestHorizontal(kVictim, *p_rest, t_hover + 1.0, kDuration_s);
+
+  EXPECT_EQ(m["collisions"].get<int>(), 0);
+  EXPECT_GT(closest_m, 2 * kBodyRadius_m + 0.2) << "drone " << kBehind << " kept clear of the failed drone";
+  EXPECT_GT(m["min_interdrone_distance_m"].get<double>(), 2 * kBodyRadius_m);
+  row_["closest_to_failed_m"] = closest_m;
+  row_["failed_drone_aside_m"] = aside_m;
+  behaviour("drone " + std::to_string(kVictim) + " in failsafe from t=" + fmt(t_hover, 2) + " s; drone " +
+            std::to_string(kBehind) + " passed it at " + fmt(closest_m) + " m (t=" + fmt(closest_t, 1) +
+            " s); the failed drone moved " + fmt(aside_m) + " m from where it came to rest.");
+}
+
 TEST_F(ProcessFaults, KilledPilotIsReplacedBySuccessor) {
   constexpr int kPilot = 1, kSuccessor = 2;  // scenario roles: pilot 1, successors [2]
   constexpr double kKill_s = 8.0, kDuration_s = 20.0;

@@ -1,7 +1,10 @@
 // The fleet's failsafe: without an accepted command a flying drone holds its
 // position (failsafe hover) after command_timeout_s, lands after
 // failsafe_land_after_s more, and idles on the ground; a fresh command takes
-// it back; refused commands do not count as fresh.
+// it back; refused commands do not count as fresh. A drone in failsafe steps
+// aside from a drone that still flies and comes within
+// failsafe_aside_radius_m, horizontally in a planar run, and holds still
+// otherwise.
 #include <limits>
 
 #include "fleet_fixture.hpp"
@@ -189,6 +192,43 @@ TEST(FleetFailsafe, OneDroneLosingCommandsLeavesTheOthersFlying) {
   EXPECT_EQ(fleet.view(0).mode, DroneMode::FailsafeHover);
   EXPECT_EQ(fleet.view(1).mode, DroneMode::Flying);
   EXPECT_EQ(fleet.dronesInFailsafe(), 1);
+}
+
+// Drone 1 loses its commands at tick 10 (failsafe from ~0.1 s); drone 2
+// keeps flying on level hover commands `gap` away in y. Returns the distance
+// between them and drone 1's height change after `seconds`.
+struct AsideResult {
+  double distance_m, climb_m;
+};
+AsideResult flyBeside(double gap_m, FleetConfig cfg, double seconds = 2.0) {
+  cfg.planar = true;
+  Fleet fleet = makeFleet({{1, kStart}, {2, kStart + Eigen::Vector3d(0, gap_m, 0)}}, cfg);
+  const int64_t ticks = static_cast<int64_t>(seconds / kDtControl);
+  for (int64_t k = 0; k < ticks; ++k) {
+    EXPECT_TRUE(fleet.submit(2, flyCommand(k, k), k, k * kDtControl).accepted);
+    if (k < 10) EXPECT_TRUE(fleet.submit(1, flyCommand(k, k), k, k * kDtControl).accepted);
+    runTick(fleet, k);
+  }
+  EXPECT_EQ(fleet.view(0).mode, DroneMode::FailsafeHover);
+  return {(fleet.view(0).state.p_W - fleet.view(1).state.p_W).norm(), fleet.view(0).state.p_W.z() - kStart.z()};
+}
+
+TEST(FleetFailsafe, AFailsafeDroneStepsAsideFromAFlyingDroneWithinItsRadius) {
+  FleetConfig cfg;
+  ASSERT_GT(cfg.failsafe_aside_radius_m, 0.9);
+  const AsideResult r = flyBeside(0.9, cfg);
+  EXPECT_GT(r.distance_m, cfg.failsafe_aside_radius_m - 0.1) << "it moved out to about the radius";
+  EXPECT_LT(std::abs(r.climb_m), 0.05) << "planar: it stays at its height";
+
+  // Without the step aside it stays where it was, in the way.
+  cfg.failsafe_aside_radius_m = 0;
+  EXPECT_LT(flyBeside(0.9, cfg).distance_m, 0.95);
+}
+
+TEST(FleetFailsafe, AFailsafeDroneHoldsStillWhenNoDroneIsWithinItsRadius) {
+  FleetConfig cfg;
+  const AsideResult r = flyBeside(cfg.failsafe_aside_radius_m + 0.3, cfg);
+  EXPECT_NEAR(r.distance_m, cfg.failsafe_aside_radius_m + 0.3, 0.05);
 }
 
 }  // namespace

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   std::optional<int> agents;
   bool positions = false;
   double settle_s = -1;
+  int stop_id = 0;
+  double stop_at_s = -1;
   CLI::App app{"swarm-tune: fly a scenario in one process and print its formation error over time."};
   app.add_option("scenario", path)->required();
   app.add_option("--every", every_s, "print period [s]");
@@ -22,6 +24,8 @@ int main(int argc, char** argv) {
   app.add_option("--agents", agents, "number of agents (scale scenarios)");
   app.add_flag("--positions", positions, "also print every agent's position and target error");
   app.add_option("--settle", settle_s, "also report the mean and max formation error after this time [s]");
+  app.add_option("--stop-agent", stop_id, "stop this agent (as a killed process: its drone goes failsafe)");
+  app.add_option("--stop-at", stop_at_s, "... at this time [s]");
   CLI11_PARSE(app, argc, argv);
   try {
     swarm::scenario::LoadOptions lo;
@@ -37,6 +41,8 @@ int main(int argc, char** argv) {
     int64_t reconfiguring_ticks = 0;
     double min_span = 1e9;
     for (int64_t k = 0; k < ticks; ++k) {
+      if (stop_id > 0 && stop_at_s >= 0 && k == static_cast<int64_t>(stop_at_s / spec.timing.dt_control_s))
+        swarm.stopAgent(stop_id);
       const auto s = swarm.step();
       if (s.t_s > spec.mission.takeoff_s) max_err = std::max(max_err, s.formation_error_m);
       if (settle_s >= 0 && s.t_s >= settle_s) {
