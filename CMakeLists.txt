@@ -16,6 +16,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 option(SWARM_BUILD_TESTS "Build the test suite" ON)
 option(SWARM_BUILD_FUZZERS "Build libFuzzer targets (needs clang)" OFF)
+option(SWARM_PYTHON "Build the Python venv, message types and tools (python/; pip needs PyPI)" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
@@ -33,6 +34,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${SWARM_BIN_DIR})
 # Pure cores first: nothing below core/ may link LCM.
 add_subdirectory(core)
 add_subdirectory(lcmtypes)
+add_subdirectory(python)
 add_subdirectory(simulator)
 add_subdirectory(agents)
 add_subdirectory(tools)

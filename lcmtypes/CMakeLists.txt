@@ -24,12 +24,18 @@ message(STATUS "LCM ${LCM_VERSION} tools: ${SWARM_LCM_LOGGER}, ${SWARM_LCM_LOGPL
 set(LCM_GEN ${SWARM_LCM_GEN})
 file(GLOB SWARM_LCM_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.lcm)
 
+# The files lcm-gen writes for the types, one per type: DIR/swarmmsg/<type>EXT.
+function(swarm_lcm_outputs out_var dir ext)
+  set(files)
+  foreach(lcm_file ${SWARM_LCM_FILES})
+    get_filename_component(type_name ${lcm_file} NAME_WE)
+    list(APPEND files ${dir}/swarmmsg/${type_name}${ext})
+  endforeach()
+  set(${out_var} ${files} PARENT_SCOPE)
+endfunction()
+
 set(SWARM_LCM_CPP_DIR ${CMAKE_CURRENT_BINARY_DIR}/cpp)
-set(SWARM_LCM_HEADERS)
-foreach(lcm_file ${SWARM_LCM_FILES})
-  get_filename_component(type_name ${lcm_file} NAME_WE)
-  list(APPEND SWARM_LCM_HEADERS ${SWARM_LCM_CPP_DIR}/swarmmsg/${type_name}.hpp)
-endforeach()
+swarm_lcm_outputs(SWARM_LCM_HEADERS ${SWARM_LCM_CPP_DIR} .hpp)
 
 add_custom_command(
   OUTPUT ${SWARM_LCM_HEADERS}
@@ -44,6 +50,21 @@ add_library(swarm_lcmtypes INTERFACE)
 add_dependencies(swarm_lcmtypes swarm_lcmtypes_gen)
 target_include_directories(swarm_lcmtypes INTERFACE ${SWARM_LCM_CPP_DIR})
 target_link_libraries(swarm_lcmtypes INTERFACE PkgConfig::LCM)
+
+# Python modules (package swarmmsg) for python/ and examples/: build/python,
+# put on the venv's path by python/CMakeLists.txt.
+if(SWARM_PYTHON)
+  set(SWARM_PY_TYPES_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "generated Python types")
+  swarm_lcm_outputs(SWARM_PY_TYPE_FILES ${SWARM_PY_TYPES_DIR} .py)
+  add_custom_command(
+    OUTPUT ${SWARM_PY_TYPE_FILES}
+    COMMAND ${CMAKE_COMMAND} -E rm -rf ${SWARM_PY_TYPES_DIR}/swarmmsg
+    COMMAND ${LCM_GEN} --python --ppath ${SWARM_PY_TYPES_DIR} ${SWARM_LCM_FILES}
+    DEPENDS ${SWARM_LCM_FILES}
+    COMMENT "lcm-gen: Python types for swarmmsg"
+    VERBATIM)
+  add_custom_target(swarm_lcmtypes_py DEPENDS ${SWARM_PY_TYPE_FILES})
+endif()
 
 # Java classes for lcm-spy: build/lcmtypes/swarmmsg.jar
 find_package(Java COMPONENTS Development QUIET)

@@ -13,6 +13,7 @@ PACKAGES=(
   iproute2 nftables procps psmisc          # namespaces, fault injection, process checks
   gnuplot-nox ffmpeg                       # plots and videos
   python3 python3-yaml python3-distributed # tools/swarm-sweep (and its Dask cluster mode)
+  python3-venv                             # build/venv: python/requirements.txt (PEP 668: no system pip)
   rt-tests                                 # cyclictest for timing comparisons
   clang libclang-rt-14-dev                 # libFuzzer targets
   default-jdk-headless liblcm-java libjchart2d-java   # lcm-spy and its type jar
