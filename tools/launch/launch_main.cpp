@@ -41,6 +41,7 @@
 
 #include "bridge/channels.hpp"
 #include "bridge/lcm_tools.hpp"
+#include "agent_command.hpp"
 #include "bridge/runtime.hpp"
 #include "channel_audit.hpp"
 #include "formation/formation_writer.hpp"
@@ -76,6 +77,7 @@ struct Options {
   bool quiet = false;
   std::string bin_dir;
   std::vector<std::string> sim_args, agent_args;
+  std::vector<std::string> agent_cmds;  // ID=COMMAND (agent_command.hpp)
   int hosts = 0;                 // > 0: agents spread over this many network namespaces
   std::string host_prefix = "host-";
   std::string sim_netns;
@@ -236,6 +238,11 @@ int doMain(int argc, char** argv) {
   app.add_option("--bin-dir", o.bin_dir, "where swarm-sim, swarm-agent, ... are (default: next to swarm-launch)");
   app.add_option("--sim-arg", o.sim_args, "extra argument for swarm-sim (repeatable)");
   app.add_option("--agent-arg", o.agent_args, "extra argument for every swarm-agent (repeatable)");
+  app.add_option("--agent-cmd", o.agent_cmds,
+                 "ID=COMMAND: run COMMAND instead of swarm-agent for agent ID, with swarm-agent's arguments "
+                 "appended (--id, --scenario, --formation, --lcm-url, --mode, --duration, --publish-report); "
+                 "split at whitespace, no shell (repeatable), e.g. 4=\"build/bin/swarm-python "
+                 "examples/python_follower.py\"");
   app.add_option("--hosts", o.hosts,
                  "spread the agents over K network namespaces (\"hosts\", made beforehand): agent i runs in "
                  "<host-prefix>((i-1) mod K)")
@@ -256,6 +263,13 @@ int doMain(int argc, char** argv) {
     return 2;
   }
   if (o.restart_delay_s) plan.restart_delay_s = *o.restart_delay_s;
+  std::map<int, std::vector<std::string>> agent_cmds;
+  try {
+    agent_cmds = swarm::launch::parseAgentCommands(o.agent_cmds, plan.agent_ids);
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-launch: " << e.what() << "\n";
+    return 1;
+  }
   // The recorder must be able to take the queue shim, or the log drops
   // bursts: refuse before anything starts.
   const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
@@ -356,11 +370,16 @@ int doMain(int argc, char** argv) {
     return path;
   };
   auto agentSpec = [&](int id) {
-    std::vector<std::string> a{bin + "/swarm-agent", "--id", std::to_string(id)};
+    // A user's command (--agent-cmd) gets swarm-agent's arguments, not the
+    // extra ones meant for swarm-agent (--agent-arg).
+    const auto own = agent_cmds.find(id);
+    std::vector<std::string> a = own != agent_cmds.end() ? own->second : std::vector<std::string>{bin + "/swarm-agent"};
+    a.push_back("--id");
+    a.push_back(std::to_string(id));
     a.insert(a.end(), common.begin(), common.end());
     a.push_back("--publish-report");
     a.push_back(reportFor("agent-" + std::to_string(id)));
-    a.insert(a.end(), o.agent_args.begin(), o.agent_args.end());
+    if (own == agent_cmds.end()) a.insert(a.end(), o.agent_args.begin(), o.agent_args.end());
     ChildSpec c{"agent-" + std::to_string(id), a, o.out_dir + "/logs/agent-" + std::to_string(id) + ".log"};
     c.netns = hostOf(o, id);
     return c;
@@ -381,6 +400,11 @@ int doMain(int argc, char** argv) {
       text += ", agent " + std::to_string(id) + " in " + (ns.empty() ? std::string("the launcher's") : ns);
     }
     ev.note("placement", text, {{"sim_netns", o.sim_netns}, {"agent_netns", where}});
+  }
+  for (const auto& [id, argv0] : agent_cmds) {
+    std::string text = "agent " + std::to_string(id) + " runs";
+    for (const std::string& w : argv0) text += " " + w;
+    ev.note("agent_command", text + " instead of swarm-agent", {{"agent_id", id}, {"argv", argv0}});
   }
   try {
     ChildSpec sim{"sim", sim_argv, o.out_dir + "/logs/sim.log"};

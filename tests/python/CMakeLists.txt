@@ -1,0 +1,15 @@
+# The Python side through the real system (label system, private network
+# namespace each): the Python follower in a lockstep flight and on Ctrl-C.
+# Run by the build's venv.
+if(NOT SWARM_PYTHON)
+  return()
+endif()
+function(swarm_add_python_test name script timeout)
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_test(NAME ${name}
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh ${SWARM_BIN_DIR}/swarm-python
+                   ${CMAKE_CURRENT_SOURCE_DIR}/${script} --bin ${SWARM_BIN_DIR} --src ${PROJECT_SOURCE_DIR} --out ${out})
+  set_tests_properties(${name} PROPERTIES LABELS system TIMEOUT ${timeout})
+endfunction()
+swarm_add_python_test(python_follower_flight python_follower_flight_test.py 300)
+swarm_add_python_test(python_follower_signal python_follower_signal_test.py 200)
