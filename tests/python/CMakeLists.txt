@@ -1,6 +1,6 @@
 # The Python side through the real system (label system, private network
-# namespace each): the Python follower in a lockstep flight and on Ctrl-C.
-# Run by the build's venv.
+# namespace each): the Python follower in a lockstep flight and on Ctrl-C,
+# and swarm-export read back with the mcap reader. Run by the build's venv.
 if(NOT SWARM_PYTHON)
   return()
 endif()
@@ -13,3 +13,4 @@ function(swarm_add_python_test name script timeout)
 endfunction()
 swarm_add_python_test(python_follower_flight python_follower_flight_test.py 300)
 swarm_add_python_test(python_follower_signal python_follower_signal_test.py 200)
+swarm_add_python_test(swarm_export_mcap swarm_export_test.py 200)
