@@ -1,7 +1,8 @@
 """swarm-export on a short lockstep flight of the paper's formation: the
 MCAP file opens with the mcap reader, carries every agent's pose for every
 tick of the run (the positions the agents published), Foxglove's schema
-names, and the formation error swarm-report measured. Bad input: exit 2
+names, and the formation error swarm-report measured; swarm.log_frames gives
+every logged message of every channel. Bad input: exit 2
 with a message, and no file."""
 import json
 import os
@@ -27,6 +28,11 @@ utime_of = dict(zip(ticks[ticks["running"] == 1]["tick"], ticks[ticks["running"]
 info = frames["SWARM_RUN_INFO"].iloc[0]
 agents = list(info["agent_id"])
 check(len(utime_of) == 800 and len(agents) == 7, f"the run: {len(utime_of)} ticks, {len(agents)} agents")
+# read_log: a frame per channel with a row per logged message (the launcher's audit counts them).
+audit = load_json(os.path.join(a.out, "log_audit.json"))["channels"]
+uneven = {ch: (len(frames.get(ch, [])), c["logged"]) for ch, c in audit.items() if len(frames.get(ch, [])) != c["logged"]}
+check(len(audit) == 29 and not uneven, f"read_log: rows per channel equal the audit's logged counts on {len(audit)} "
+      f"channels (differing: {uneven})")
 
 poses, schemas, errors = {}, {}, []
 with open(out, "rb") as f:
