@@ -93,9 +93,9 @@ class Config:
         self.d_altitude = veh.get("altitude_damping", 4.0)
         self.max_horiz_accel_mps2 = veh.get("max_accel_mps2", 4.0)
         self.mass_kg = af["mass_kg"]
-        # The simulator rejects a setpoint above the rotors' thrust: keep 10% in reserve.
         self.drag_linear_Ns_per_m = np.array(af.get("drag_linear_Ns_per_m", [0.0] * 3))
         self.drag_quadratic_Ns2_per_m2 = np.array(af.get("drag_quadratic_Ns2_per_m2", [0.0] * 3))
+        # The simulator rejects a setpoint above the rotors' thrust: keep 10% in reserve.
         self.max_thrust_N = 0.9 * 4 * af["k_thrust_N_per_rad2s2"] * af["motor_max_rad_s"] ** 2
         self.max_tilt_rad = math.radians(af.get("max_tilt_deg", 35.0))
         self.lockstep_timeout_s = sc.get("timing", {}).get("lockstep_timeout_s", 1.0)
@@ -163,6 +163,7 @@ class Follower:
         self.sent = {}              # channel -> messages published (the launcher audits the log with it)
         self.ticks = 0
         self.last_status_s = 0.0
+        self.lcm_errors = 0         # handle_timeout() failures in a row
         self.lc.subscribe(f"SWARM_SENSE_{cfg.id}", self.on_sense)
         self.lc.subscribe("SWARM_AFFINE", self.on_affine)
         self.lc.subscribe("SWARM_TICK", self.on_tick)
@@ -190,6 +191,17 @@ class Follower:
         self.dt_s = m.dt_control_us * 1e-6 if m.dt_control_us > 0 else self.dt_s
         if not m.running:
             self.run_ended = True
+
+    def handle(self, timeout_ms):
+        """LCM's handle_timeout(). A stop signal interrupts its wait with an
+        error (EINTR) before the handler has run: only errors in a row are real."""
+        try:
+            self.lc.handle_timeout(timeout_ms)
+            self.lcm_errors = 0
+        except OSError:
+            self.lcm_errors += 1
+            if self.lcm_errors > 3:
+                raise
 
     # --- publishing --------------------------------------------------------
     def publish(self, channel, msg):
@@ -219,7 +231,7 @@ class Follower:
             have_state = self.sense is not None and self.sense.tick >= k
             if have_state and (self.inputs_in(k) or time.monotonic() > give_up):
                 return True
-            self.lc.handle_timeout(10)
+            self.handle(10)
             if time.monotonic() - self.last_status_s >= STATUS_PERIOD_S:
                 self.status(swarmmsg.agent_status_t.STATE_RUNNING)
         return False
@@ -282,7 +294,7 @@ class Follower:
     def run(self):
         while not (self.stop_signal or self.run_ended) and self.sense is None:
             self.status(swarmmsg.agent_status_t.STATE_READY)   # the simulator starts once all are ready
-            self.lc.handle_timeout(int(STATUS_PERIOD_S * 1000))
+            self.handle(int(STATUS_PERIOD_S * 1000))
         last = -1
         while not (self.stop_signal or self.run_ended):
             k = max(last + 1, self.sense.tick)
@@ -307,7 +319,12 @@ def write_report(path, follower):
 
 def main():
     args = parse_args()
-    follower = Follower(args, Config(args))
+    try:
+        cfg = Config(args)
+    except (OSError, KeyError, TypeError, ValueError, yaml.YAMLError) as e:
+        raise SystemExit(f"python_follower: cannot read the scenario {args.scenario} or the formation "
+                         f"{args.formation}: {type(e).__name__} {e}")
+    follower = Follower(args, cfg)
 
     def on_signal(signum, frame):
         follower.stop_signal = signum
