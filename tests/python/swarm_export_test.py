@@ -4,7 +4,9 @@ tick of the run (the positions the agents published), Foxglove's schema
 names, and the formation error swarm-report measured; swarm.log_frames gives
 every logged message of every channel. Bad input: exit 2
 with a message, and no file."""
+import csv
 import json
+import math
 import os
 import subprocess
 
@@ -34,7 +36,7 @@ uneven = {ch: (len(frames.get(ch, [])), c["logged"]) for ch, c in audit.items() 
 check(len(audit) == 29 and not uneven, f"read_log: rows per channel equal the audit's logged counts on {len(audit)} "
       f"channels (differing: {uneven})")
 
-poses, schemas, errors = {}, {}, []
+poses, schemas, errors, error_at = {}, {}, [], {}
 with open(out, "rb") as f:
     for schema, channel, message in make_reader(f).iter_messages():
         schemas[channel.topic] = (schema.name, schema.encoding, channel.message_encoding)
@@ -43,6 +45,7 @@ with open(out, "rb") as f:
             poses.setdefault(channel.topic, {})[message.log_time] = body["pose"]["position"]
         elif channel.topic == "/formation_error":
             errors.append(body["error_m"])
+            error_at[message.log_time] = body["error_m"]
 for i in agents:
     topic = f"/agent_{i}/pose"
     lcm_poses = frames[f"SWARM_POSE_{i}"].set_index("tick")
@@ -56,11 +59,23 @@ for i in agents:
 check(schemas.get("/tf") == ("foxglove.FrameTransforms", "jsonschema", "json"), f"/tf: {schemas.get('/tf')}")
 check(schemas.get("/scene") == ("foxglove.SceneUpdate", "jsonschema", "json"), f"/scene: {schemas.get('/scene')}")
 check(schemas.get("/agent_4/pose", ("",))[0] == "foxglove.PoseInFrame", "poses are foxglove.PoseInFrame")
+# The error as swarm-report measures it: its summary and, tick by tick, its
+# tracking_error.csv (printed to 5 decimals). swarm-report leaves out ticks
+# whose messages it read out of tick order (their number varies from run to
+# run on a loaded machine): compared where it has them; the export has all.
 m = load_json(os.path.join(a.out, "metrics.json"))
-check(len(errors) == m["formation_error_samples"] and errors and
-      abs(errors[-1] - m["formation_error_final_m"]) < 1e-9 and abs(max(errors) - m["formation_error_max_m"]) < 1e-9,
-      f"/formation_error: {len(errors)} samples, final {errors[-1] if errors else None} m, as swarm-report "
-      f"({m['formation_error_samples']}, {m['formation_error_final_m']} m)")
+check(len(errors) == len(utime_of), f"/formation_error: {len(errors)} samples, one per tick")
+check(bool(errors) and abs(errors[-1] - m["formation_error_final_m"]) < 1e-9 and
+      abs(max(errors) - m["formation_error_max_m"]) < 1e-9,
+      f"final {errors[-1] if errors else None} m and max {max(errors) if errors else None} m as swarm-report's "
+      f"({m['formation_error_final_m']} m, {m['formation_error_max_m']} m)")
+by_time = {round(t_ns * 1e-9, 6): e for t_ns, e in error_at.items()}
+with open(os.path.join(a.out, "tracking_error.csv")) as f:
+    # Rows without a value: ticks swarm-report did not evaluate.
+    rows = [r for r in csv.DictReader(f) if r["formation_error_m"] and not math.isnan(float(r["formation_error_m"]))]
+off = [r["t_s"] for r in rows if abs(by_time.get(round(float(r["t_s"]), 6), -1.0) - float(r["formation_error_m"])) > 1e-5]
+check(len(rows) > 0.8 * len(utime_of) and not off,
+      f"equal to swarm-report's tracking_error.csv at its {len(rows)} ticks ({len(off)} differ: {off[:5]})")
 
 bad = os.path.join(a.out, "not_a_log.lcmlog")
 with open(bad, "w") as f:
