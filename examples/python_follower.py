@@ -37,6 +37,7 @@ STATUS_PERIOD_S = 0.1      # 10 Hz, as swarm-agent
 GROUND_FADE_M = 0.4        # below this height climb straight up first
 MAX_EXTRAPOLATION_S = 0.1  # bring a message at most this far forward in time
 HISTORY = 8                # ticks of neighbours' poses and of the affine parameters kept
+STALE_TICKS = 20           # a neighbour's pose older than this is not used (swarm-agent: 0.2 s at 100 Hz)
 
 
 def parse_args():
@@ -248,7 +249,7 @@ class Follower:
         total = np.zeros(3)
         for j, w in cfg.weights.items():
             pose = at_or_before(self.poses[j], k - 1)
-            if pose is not None and k - pose.tick <= 20:
+            if pose is not None and k - pose.tick <= STALE_TICKS:
                 # Brought to this tick along the velocity it shared.
                 age_s = min((k - pose.tick) * dt_s, MAX_EXTRAPOLATION_S)
                 p_j, u_j = np.array(pose.p_W) + np.array(pose.v_cmd_W) * age_s, np.array(pose.v_cmd_W)
