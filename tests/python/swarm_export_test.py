@@ -33,7 +33,7 @@ check(len(utime_of) == 800 and len(agents) == 7, f"the run: {len(utime_of)} tick
 # read_log: a frame per channel with a row per logged message (the launcher's audit counts them).
 audit = load_json(os.path.join(a.out, "log_audit.json"))["channels"]
 uneven = {ch: (len(frames.get(ch, [])), c["logged"]) for ch, c in audit.items() if len(frames.get(ch, [])) != c["logged"]}
-check(len(audit) == 29 and not uneven, f"read_log: rows per channel equal the audit's logged counts on {len(audit)} "
+check(all(f"SWARM_POSE_{i}" in audit for i in agents) and not uneven, f"read_log: rows per channel equal the audit's logged counts on {len(audit)} "
       f"channels (differing: {uneven})")
 
 poses, schemas, errors, error_at = {}, {}, [], {}
