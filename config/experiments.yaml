@@ -33,7 +33,7 @@ experiments:
      converge_by_s: 13, recover_by_s: 65, max_peak_error_m: 2.0, max_mean_error_m: 0.4, min_clearance_m: 0.3,
      max_wing_span_ratio: 0.8, min_reconfiguring_ticks: 1}
   - {scenario: paper_narrow_passage, section: "5.4, Fig. 19-21", paper: "formed at ~15 s, error very small through the gap",
-     converge_by_s: 15, recover_by_s: 32, max_peak_error_m: 1.0, max_mean_error_m: 0.2, min_clearance_m: 0.0,
+     converge_by_s: 15, recover_by_s: 32, max_peak_error_m: 1.0, max_mean_error_m: 0.2, min_clearance_m: 0.3,
      max_wing_span_ratio: 0.2, min_reconfiguring_ticks: 1}
   - {scenario: paper_five_right, section: "5.5, Fig. 23", paper: "obstacle on the right, the swarm moves left",
      converge_by_s: 13, recover_by_s: 40, max_peak_error_m: 1.5, max_mean_error_m: 0.3, min_clearance_m: 0.3}

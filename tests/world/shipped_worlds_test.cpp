@@ -97,8 +97,9 @@ TEST(ShippedWorlds, NarrowPassageIsOpenOnlyAlongTheCentreLine) {
   const World world = buildShipped("narrow_passage.yaml");
   const auto along = [&](double y) { return castRayGrid(world.grid(), {0, y, 2}, {1, 0, 0}, 60.0); };
   EXPECT_FALSE(along(0.0).hit) << "the gap is open";
-  EXPECT_TRUE(along(0.8).hit);
-  EXPECT_TRUE(along(-0.8).hit);
+  EXPECT_FALSE(along(0.8).hit) << "1.8 m wide";
+  EXPECT_TRUE(along(1.0).hit);
+  EXPECT_TRUE(along(-1.0).hit);
   EXPECT_TRUE(along(5.0).hit) << "no way around";
 }
 
