@@ -3,6 +3,10 @@
 # LCM multicast inside private network namespaces (tests/netns_run.sh).
 include(GoogleTest)
 
+# Entries written with a --gtest_filter of their own fail when GoogleTest ran
+# nothing: a filter that matches no test (a renamed test) would pass silently.
+set(SWARM_NO_TEST_RAN "Running 0 tests from 0 test suites")
+
 # swarm_add_gtest(NAME name SOURCES ... LIBS ... [LABELS ...])
 function(swarm_add_gtest)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})

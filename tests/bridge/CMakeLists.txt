@@ -9,5 +9,5 @@ foreach(t MessagesPublishedByLcmArriveInOrderWithTheKernelsStamp LongMessagesAre
           HandleUntilAnySleepsThroughOtherChannelsButHandlesThem WorksOnASingleGroupPortAndBesideRegexSubscriptions)
   add_test(NAME DirectReceive.${t}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:direct_receive_test> --gtest_filter=DirectReceive.${t})
-  set_tests_properties(DirectReceive.${t} PROPERTIES LABELS "system" TIMEOUT 60)
+  set_tests_properties(DirectReceive.${t} PROPERTIES LABELS "system" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endforeach()

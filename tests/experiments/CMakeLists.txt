@@ -14,15 +14,15 @@ foreach(line ${lines})
            COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:experiments_test>
                    --gtest_filter=Experiments/Paper.Experiment/${name})
   set_tests_properties(experiment_${name} PROPERTIES LABELS "experiments" TIMEOUT 300
-                       ENVIRONMENT "SWARM_EXPERIMENT_MODE=lockstep")
+                       ENVIRONMENT "SWARM_EXPERIMENT_MODE=lockstep" FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
   add_test(NAME experiment_${name}_realtime
            COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:experiments_test>
                    --gtest_filter=Experiments/Paper.Experiment/${name})
   set_tests_properties(experiment_${name}_realtime PROPERTIES LABELS "experiments;slow" TIMEOUT 300
-                       ENVIRONMENT "SWARM_EXPERIMENT_MODE=realtime")
+                       ENVIRONMENT "SWARM_EXPERIMENT_MODE=realtime" FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endforeach()
 add_test(NAME experiment_virtual_leaders_claim
          COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:experiments_test>
                  --gtest_filter=Claim.VirtualLeadersKeepTheShapeBetterThanRealOnes)
 set_tests_properties(experiment_virtual_leaders_claim PROPERTIES LABELS "experiments" TIMEOUT 300
-                     ENVIRONMENT "SWARM_EXPERIMENT_MODE=lockstep")
+                     ENVIRONMENT "SWARM_EXPERIMENT_MODE=lockstep" FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")

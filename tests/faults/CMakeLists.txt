@@ -26,7 +26,7 @@ endforeach()
 function(swarm_add_fault_test target filter timeout)
   string(REPLACE "." "_" name "${target}.${filter}")
   add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:${target}> --gtest_filter=${filter})
-  set_tests_properties(${name} PROPERTIES LABELS "faults" TIMEOUT ${timeout})
+  set_tests_properties(${name} PROPERTIES LABELS "faults" TIMEOUT ${timeout} FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endfunction()
 
 swarm_add_fault_test(process_faults_test ProcessFaults.KilledFollowerFailsafesRestartsAndRejoins 180)

@@ -31,5 +31,5 @@ foreach(case BadInputSoak.HundredThousandMessagesOnEveryChannelLeaveTheFlightUnc
   string(REPLACE "." "_" name "bad_input_flight_test.${case}")
   add_test(NAME ${name} COMMAND ${SWARM_BAD_INPUT_DIR}/../netns_run.sh $<TARGET_FILE:bad_input_flight_test>
            --gtest_filter=${case})
-  set_tests_properties(${name} PROPERTIES LABELS "faults" TIMEOUT 240)
+  set_tests_properties(${name} PROPERTIES LABELS "faults" TIMEOUT 240 FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endforeach()

@@ -16,7 +16,7 @@ add_dependencies(launch_test swarm-launch swarm-sim swarm-agent swarm-report)
 function(swarm_add_system_test target filter labels timeout)
   string(REPLACE "." "_" name "${target}.${filter}")
   add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:${target}> --gtest_filter=${filter})
-  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout} FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endfunction()
 
 swarm_add_system_test(launch_test Launch.LockstepFormationConverges "system" 300)
