@@ -154,15 +154,17 @@ AgentNode::AgentNode(const scenario::ScenarioSpec& spec, int id, const AgentOpti
     return true;
   });
   for (int j : brain_->neighbourIds()) {
-    neighbours_[j] = Neighbour{j};
+    neighbours_[j].id = j;
     bus_->subscribe<swarmmsg::agent_pose_t>(
         bridge::poseChannel(j), [this, j](const swarmmsg::agent_pose_t& m, const bridge::RxInfo&) {
           Neighbour& n = neighbours_[j];
           if (m.agent_id != j || !finiteArr(m.p_W) || !finiteArr(m.v_W) || !finiteArr(m.v_cmd_W) || !finiteArr(m.a_W))
             return false;
+          // Counted before the freshness check: a pose overtaken by a later
+          // one is late (and not used), not lost.
+          n.seqs.observe(m.seq, m.tick);
           if (n.seen && (m.tick < n.last.tick || (m.tick == n.last.tick && m.seq <= n.last_seq)))
             return false;  // stale, duplicated or replayed
-          if (n.seen && m.seq > n.last_seq + 1 && m.tick > n.last.tick) msgs_lost_ += m.seq - n.last_seq - 1;
           n.last = m;
           n.last_seq = m.seq;
           n.seen = true;
@@ -393,6 +395,12 @@ void AgentNode::publishOutputs(const autonomy::Outputs& out, int64_t k, double t
   }
 }
 
+SequenceCounts AgentNode::neighbourPoseCounts() const {
+  SequenceCounts total;
+  for (const auto& [j, n] : neighbours_) total += n.seqs.counts();
+  return total;
+}
+
 void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   swarmmsg::agent_status_t s{};
   s.utime = toUtime(last_computed_tick_ < 0 ? 0.0 : last_computed_tick_ * spec_.timing.dt_control_s);
@@ -403,6 +411,8 @@ void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   s.pid = static_cast<int32_t>(getpid());
   s.ticks = stats_.ticks;
   s.deadline_misses = stats_.deadline_misses;
+  s.deadlines_skipped = stats_.deadlines_skipped;
+  s.tick_rate_hz = static_cast<float>(stats_.tickRateHz());
   s.period_mean_us = static_cast<float>(stats_.period_us.mean());
   s.period_p99_us = static_cast<float>(stats_.period_us.percentile(0.99));
   s.period_max_us = static_cast<float>(stats_.period_us.max());
@@ -414,8 +424,12 @@ void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   const bridge::BusCounters& c = bus_->counters();
   s.msgs_received = c.received;
   s.msgs_sent = c.sent + 1;  // this status message included
+  s.msgs_publish_failed = c.publish_failed;
   s.msgs_rejected = c.rejectedTotal();
-  s.msgs_lost = msgs_lost_;
+  const SequenceCounts poses = neighbourPoseCounts();
+  s.msgs_lost = poses.lost;
+  s.msgs_late = poses.late;
+  s.msgs_duplicate = poses.duplicate;
   s.barrier_timeouts = barrier_timeouts_;
   s.stale_neighbours = stale_neighbours_;
   s.detail = detail;
@@ -511,22 +525,19 @@ int AgentNode::run() {
       reportChanges(k);
     }
     const int64_t done = bridge::monoNowNs();
-    if (spec_.lockstep) {
-      stats_.record(wake, wake, done, 0);
-    } else {
-      stats_.record(deadline, wake, done, deadline + period_ns);
-      deadline += period_ns;
-      // After an overrun, skip the deadlines already missed rather than bursting.
-      while (deadline + period_ns < bridge::monoNowNs()) deadline += period_ns;
-    }
+    // After an overrun the loop skips the periods already over rather than
+    // bursting; LoopStats counts each of them as a miss.
+    if (spec_.lockstep) stats_.recordUnpaced(wake, done);
+    else deadline = stats_.recordPeriodic(deadline, wake, done, period_ns);
     maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING);
   }
   publishStatus(swarmmsg::agent_status_t::STATE_DONE,
                 rc == 3 ? "simulator lost" : (run_ended_ ? "run ended" : "stopped by signal"));
   if (opt_.verbose || rc != 0)
     std::cerr << "swarm-agent " << id_ << ": " << stats_.ticks << " ticks, " << stats_.deadline_misses
-              << " deadline misses, " << bus_->counters().rejectedTotal() << " messages rejected, " << msgs_lost_
-              << " lost, " << barrier_timeouts_ << " barrier timeouts\n";
+              << " deadline misses (" << stats_.deadlines_skipped << " periods skipped), "
+              << bus_->counters().rejectedTotal() << " messages rejected, " << neighbourPoseCounts().lost << " lost, "
+              << barrier_timeouts_ << " barrier timeouts\n";
   if (rc == 0 && bridge::stopRequested() && !run_ended_) rc = 130;
   return rc;
 }

@@ -31,6 +31,7 @@
 #include "autonomy/brain.hpp"
 #include "bridge/bus.hpp"
 #include "bridge/runtime.hpp"
+#include "common/sequence_tracker.hpp"
 #include "loop_stats.hpp"
 #include "scenario/scenario.hpp"
 #include "swarmmsg/affine_t.hpp"
@@ -80,6 +81,7 @@ class AgentNode {
     swarmmsg::agent_pose_t last{};
     bool seen = false;
     int64_t last_seq = -1;
+    SequenceTracker seqs;  // lost, late and duplicate poses of this neighbour
   };
   bool waitLockstepInputs(int64_t k);
   bool haveSimData(int64_t k) const;
@@ -87,6 +89,8 @@ class AgentNode {
   autonomy::Inputs gatherInputs(int64_t k, double t_s, double dt_s);
   void publishOutputs(const autonomy::Outputs& out, int64_t k, double t_s);
   void publishStatus(int8_t state, const std::string& detail);
+  /// Lost, late and duplicate poses over all neighbours (SequenceTracker's rule).
+  SequenceCounts neighbourPoseCounts() const;
   void maybeStatus(int8_t state);
   bool simLost() const;
   /// True while a pilot that (re)started mid-run waits (up to pilot_lost_s of
@@ -119,7 +123,7 @@ class AgentNode {
   int64_t newest_arrival_ns_ = 0;   // CLOCK_MONOTONIC when the newest simulator tick arrived
   // Outputs and counters.
   int64_t pose_seq_ = 0, cmd_seq_ = 0, affine_seq_ = 0;
-  int64_t msgs_lost_ = 0, barrier_timeouts_ = 0, stale_inputs_ = 0;
+  int64_t barrier_timeouts_ = 0, stale_inputs_ = 0;
   int stale_neighbours_ = 0;
   std::vector<int> stale_ids_, reported_stale_ids_;  // stale this tick / as last reported
   int reported_role_ = -1;

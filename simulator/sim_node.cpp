@@ -103,6 +103,12 @@ void SimNode::onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx) 
   }
   auto it = agents_.find(*id);
   const simulation::CommandCheck c = fleet_->submit(*id, fromCommandMsg(m), now_tick_, now_s_);
+  // Sequence numbers of accepted commands and of those refused for being
+  // older than one already applied (late or repeated): a command overtaken by
+  // a later one is late, not lost. (A forged jump is another sender: the
+  // tracker does not count it lost.)
+  const bool older = it != agents_.end() && m.tick <= it->second.cmd_tick;
+  if (it != agents_.end() && (c.accepted || older)) it->second.cmd_seqs.observe(m.seq, m.tick);
   if (!c.accepted) {
     ++commands_rejected_;
     if (opt_.verbose) std::cerr << "swarm-sim: rejected command for drone " << *id << ": " << c.reason << "\n";
@@ -112,13 +118,6 @@ void SimNode::onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx) 
   latency_->answered(fleet_->indexOf(*id), m.tick, rx.recv_utime);
   if (it == agents_.end()) return;
   AgentTrack& a = it->second;
-  // A jump of more than kMaxLossGap sequence numbers is not a loss (that would be
-  // 15 minutes of commands at 100 Hz) but another sender's sequence: a forged
-  // command on an unsigned run counted 10^12 "lost" commands.
-  constexpr int64_t kMaxLossGap = 100000;
-  if (a.last_seq >= 0 && m.seq > a.last_seq + 1 && m.seq - a.last_seq - 1 <= kMaxLossGap)
-    commands_lost_ += m.seq - a.last_seq - 1;
-  a.last_seq = m.seq;
   answered(a, m.tick);
 }
 
@@ -157,6 +156,12 @@ void SimNode::onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo&)
     it->second.ready = true;
 }
 
+SequenceCounts SimNode::commandCounts() const {
+  SequenceCounts total;
+  for (const auto& [id, a] : agents_) total += a.cmd_seqs.counts();
+  return total;
+}
+
 void SimNode::publishSimStatus(int64_t k, double t_s) {
   swarmmsg::sim_status_t s{};
   s.utime = toUtime(t_s);
@@ -171,9 +176,13 @@ void SimNode::publishSimStatus(int64_t k, double t_s) {
   s.commands_applied = commands_applied_;
   s.commands_rejected = commands_rejected_;
   s.barrier_timeouts = barrier_timeouts_;
-  s.commands_lost = commands_lost_;
+  const SequenceCounts cmds = commandCounts();
+  s.commands_lost = cmds.lost;
+  s.commands_late = cmds.late;
+  s.commands_duplicate = cmds.duplicate;
   s.msgs_rejected = bus_->counters().rejectedTotal();
   s.msgs_sent = bus_->counters().sent + 1;  // this status message included
+  s.msgs_publish_failed = bus_->counters().publish_failed;
   s.tick_cost_p99_us = static_cast<float>(tick_cost_us_.percentile(0.99));
   s.tick_late_p50_us = static_cast<float>(tick_late_us_.percentile(0.5));
   s.tick_late_p99_us = static_cast<float>(tick_late_us_.percentile(0.99));
@@ -361,7 +370,7 @@ int SimNode::run() {
   const double wall_s = (bridge::monoNowNs() - start_wall_ns_) * 1e-9;
   std::cerr << "swarm-sim: done: " << now_s_ << " s simulated in " << wall_s << " s wall (x" << (now_s_ / wall_s)
             << "), commands applied " << commands_applied_ << ", rejected " << commands_rejected_ << ", lost "
-            << commands_lost_ << ", barrier timeouts " << barrier_timeouts_ << ", tick cost mean "
+            << commandCounts().lost << ", barrier timeouts " << barrier_timeouts_ << ", tick cost mean "
             << tick_cost_us_.mean() << " us, max " << tick_cost_us_.max() << " us\n";
   return interrupted ? 130 : 0;
 }

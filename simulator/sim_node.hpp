@@ -22,6 +22,7 @@
 #include "bridge/runtime.hpp"
 #include "command_latency.hpp"
 #include "common/histogram.hpp"
+#include "common/sequence_tracker.hpp"
 #include "scenario/scenario.hpp"
 #include "simulation/fleet.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
@@ -54,7 +55,7 @@ class SimNode {
     bool live = true;                // lockstep: the barrier waits for it
     int misses = 0;                  // consecutive barrier timeouts
     int64_t cmd_tick = -1;           // newest tick answered: an accepted command (physical) or a pose (virtual)
-    int64_t last_seq = -1;
+    SequenceTracker cmd_seqs;        // lost, late and duplicate commands of this agent
     int64_t pose_tick = -1, pose_seq = -1;  // virtual agents: newest pose accepted
   };
 
@@ -81,11 +82,13 @@ class SimNode {
   std::string world_path_;
   dynamics::Airframe airframe_;
   std::map<int, AgentTrack> agents_;
+  /// Lost, late and duplicate commands over all agents (SequenceTracker's rule).
+  SequenceCounts commandCounts() const;
   std::vector<simulation::FleetEvent> events_;
   int64_t now_tick_ = 0;
   double now_s_ = 0;
   // counters
-  int64_t commands_applied_ = 0, commands_rejected_ = 0, commands_lost_ = 0, barrier_timeouts_ = 0;
+  int64_t commands_applied_ = 0, commands_rejected_ = 0, barrier_timeouts_ = 0;
   Histogram tick_cost_us_;
   Histogram tick_late_us_;           // real time: start of each tick's publication after its deadline
   int64_t ticks_overrun_ = 0;

@@ -146,8 +146,9 @@ const char* malformedReason(const swarmmsg::sim_status_t& m, const std::string&)
                   m.tick_late_p99_us, m.tick_late_max_us, m.cmd_latency_p50_us, m.cmd_latency_p99_us,
                   m.cmd_latency_max_us})
     if (!std::isfinite(v) || v < 0) return "bad timing figure";
-  for (int64_t c : {m.commands_applied, m.commands_rejected, m.barrier_timeouts, m.commands_lost, m.msgs_rejected,
-                    m.msgs_sent, m.ticks_overrun, m.cmd_latency_samples})
+  for (int64_t c : {m.commands_applied, m.commands_rejected, m.barrier_timeouts, m.commands_lost, m.commands_late,
+                    m.commands_duplicate, m.msgs_rejected, m.msgs_sent, m.msgs_publish_failed, m.ticks_overrun,
+                    m.cmd_latency_samples})
     if (c < 0) return "negative counter";
   return nullptr;
 }
@@ -161,9 +162,11 @@ const char* malformedReason(const swarmmsg::agent_status_t& m, const std::string
     return "unknown state";
   if (m.pid <= 0) return "pid <= 0";
   for (float v : {m.period_mean_us, m.period_p99_us, m.period_max_us, m.lateness_p50_us, m.lateness_p99_us,
-                  m.lateness_max_us, m.compute_mean_us, m.compute_max_us})
+                  m.lateness_max_us, m.compute_mean_us, m.compute_max_us, m.tick_rate_hz})
     if (!std::isfinite(v)) return "non-finite timing figure";
-  for (int64_t c : {m.ticks, m.deadline_misses, m.msgs_received, m.msgs_sent, m.msgs_rejected, m.msgs_lost,
+  if (m.tick_rate_hz < 0) return "negative tick rate";
+  for (int64_t c : {m.ticks, m.deadline_misses, m.deadlines_skipped, m.msgs_received, m.msgs_sent,
+                    m.msgs_publish_failed, m.msgs_rejected, m.msgs_lost, m.msgs_late, m.msgs_duplicate,
                     m.barrier_timeouts})
     if (c < 0) return "negative counter";
   if (m.stale_neighbours < 0) return "negative stale_neighbours";

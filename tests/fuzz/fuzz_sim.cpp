@@ -50,9 +50,9 @@ void reset(swarm::sim::SimNode& n) {
     a.live = true;
     a.misses = 0;
     a.cmd_tick = -1;
-    a.last_seq = -1;
+    a.cmd_seqs = swarm::SequenceTracker{};
   }
-  n.commands_applied_ = n.commands_rejected_ = n.commands_lost_ = 0;
+  n.commands_applied_ = n.commands_rejected_ = 0;
   n.now_tick_ = 0;
   n.now_s_ = 0;
   n.bus_->mutableCounters() = swarm::bridge::BusCounters{};

@@ -82,9 +82,11 @@ void visitFields(swarmmsg::agent_pose_t& m, F&& f) {
 template <class F>
 void visitFields(swarmmsg::agent_status_t& m, F&& f) {
   f(m.utime), f(m.wall_utime), f(m.agent_id), f(m.role), f(m.state), f(m.pid), f(m.ticks), f(m.deadline_misses);
+  f(m.deadlines_skipped), f(m.tick_rate_hz);
   f(m.period_mean_us), f(m.period_p99_us), f(m.period_max_us), f(m.lateness_p50_us), f(m.lateness_p99_us);
   f(m.lateness_max_us), f(m.compute_mean_us), f(m.compute_max_us);
-  f(m.msgs_received), f(m.msgs_sent), f(m.msgs_rejected), f(m.msgs_lost), f(m.barrier_timeouts);
+  f(m.msgs_received), f(m.msgs_sent), f(m.msgs_publish_failed), f(m.msgs_rejected), f(m.msgs_lost), f(m.msgs_late);
+  f(m.msgs_duplicate), f(m.barrier_timeouts);
   f(m.stale_neighbours), f(m.detail);
 }
 template <class F>
@@ -107,7 +109,8 @@ template <class F>
 void visitFields(swarmmsg::sim_status_t& m, F&& f) {
   f(m.utime), f(m.wall_utime), f(m.tick), f(m.physical_drones), f(m.drones_in_failsafe), f(m.realtime_factor);
   f(m.tick_cost_mean_us), f(m.tick_cost_max_us), f(m.commands_applied), f(m.commands_rejected);
-  f(m.barrier_timeouts), f(m.commands_lost), f(m.msgs_rejected), f(m.msgs_sent);
+  f(m.barrier_timeouts), f(m.commands_lost), f(m.commands_late), f(m.commands_duplicate), f(m.msgs_rejected);
+  f(m.msgs_sent), f(m.msgs_publish_failed);
   f(m.tick_cost_p99_us), f(m.tick_late_p50_us), f(m.tick_late_p99_us), f(m.tick_late_max_us), f(m.ticks_overrun);
   f(m.cmd_latency_p50_us), f(m.cmd_latency_p99_us), f(m.cmd_latency_max_us), f(m.cmd_latency_samples);
   f(m.realtime);

@@ -86,6 +86,10 @@ AgentCounters countersOf(const swarmmsg::agent_status_t& m) {
   c.msgs_sent = m.msgs_sent;
   c.msgs_rejected = m.msgs_rejected;
   c.msgs_lost = m.msgs_lost;
+  c.msgs_late = m.msgs_late;
+  c.msgs_duplicate = m.msgs_duplicate;
+  c.msgs_publish_failed = m.msgs_publish_failed;
+  c.deadlines_skipped = m.deadlines_skipped;
   c.barrier_timeouts = m.barrier_timeouts;
   return c;
 }
@@ -103,8 +107,11 @@ SimCounters simCountersOf(const swarmmsg::sim_status_t& m) {
   s.commands_rejected = m.commands_rejected;
   s.barrier_timeouts = m.barrier_timeouts;
   s.commands_lost = m.commands_lost;
+  s.commands_late = m.commands_late;
+  s.commands_duplicate = m.commands_duplicate;
   s.msgs_rejected = m.msgs_rejected;
   s.msgs_sent = m.msgs_sent;
+  s.msgs_publish_failed = m.msgs_publish_failed;
   return s;
 }
 

@@ -7,7 +7,8 @@ namespace swarm::report {
 // Field names are the JSON keys.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(SimCounters, tick, physical_drones, drones_in_failsafe, realtime_factor,
                                    tick_cost_mean_us, tick_cost_max_us, commands_applied, commands_rejected,
-                                   barrier_timeouts, commands_lost, msgs_rejected, msgs_sent)
+                                   barrier_timeouts, commands_lost, commands_late, commands_duplicate, msgs_rejected,
+                                   msgs_sent, msgs_publish_failed)
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(IngestStats, late_messages, implausible_messages, duplicate_messages,
                                    incomplete_ticks, ticks_without_affine, run_info_messages, run_info_changes)
 
@@ -51,6 +52,10 @@ json droneJson(const DroneMetrics& d, double dt_s) {
               {"max_accel_cmd_m_s2", opt(d.max_accel_cmd_m_s2)},
               {"deadline_misses", d.counters.deadline_misses},
               {"msgs_lost", d.counters.msgs_lost},
+              {"msgs_late", d.counters.msgs_late},
+              {"msgs_duplicate", d.counters.msgs_duplicate},
+              {"msgs_publish_failed", d.counters.msgs_publish_failed},
+              {"deadlines_skipped", d.counters.deadlines_skipped},
               {"msgs_rejected", d.counters.msgs_rejected},
               {"barrier_timeouts", d.counters.barrier_timeouts},
               {"msgs_received", d.counters.msgs_received},
@@ -63,7 +68,9 @@ json droneJson(const DroneMetrics& d, double dt_s) {
               {"reconfiguring_ticks", d.reconfiguring_ticks},
               {"failsafe_events", d.failsafe_events},
               {"observed_state_gaps", d.observed_state_gaps},
-              {"observed_pose_gaps", d.observed_pose_gaps}};
+              {"observed_pose_gaps", d.observed_pose_gaps},
+              {"observed_late", d.observed_late},
+              {"observed_duplicate", d.observed_duplicate}};
 }
 
 json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::DecodeStats& decode,
@@ -121,18 +128,32 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   j["formation_error_samples"] = m.formation_error_samples;
   j["convergence_time_s"] = optSec(m.convergence_utime);
 
-  int64_t state_gaps = 0, pose_gaps = 0;
+  int64_t state_gaps = 0, pose_gaps = 0, rec_late = 0, rec_dup = 0;
   for (const auto& [id, d] : m.per_drone) {
     state_gaps += d.observed_state_gaps;
     pose_gaps += d.observed_pose_gaps;
+    rec_late += d.observed_late;
+    rec_dup += d.observed_duplicate;
   }
   const AgentCounters& a = m.agent_totals;
   j["deadline_misses"] = a.deadline_misses;
+  j["deadlines_skipped"] = a.deadlines_skipped;
+  // Lost, late and duplicate are three counts (SequenceTracker's rule): a
+  // message overtaken by a later one is late, not dropped.
   j["messages_dropped"] = a.msgs_lost + m.sim.commands_lost + state_gaps + pose_gaps;
   j["messages_dropped_detail"] = {{"agents_msgs_lost", a.msgs_lost},
                                   {"sim_commands_lost", m.sim.commands_lost},
                                   {"recording_state_gaps", state_gaps},
                                   {"recording_pose_gaps", pose_gaps}};
+  j["messages_late"] = a.msgs_late + m.sim.commands_late + rec_late;
+  j["messages_late_detail"] = {
+      {"agents_msgs_late", a.msgs_late}, {"sim_commands_late", m.sim.commands_late}, {"recording", rec_late}};
+  j["messages_duplicate"] = a.msgs_duplicate + m.sim.commands_duplicate + rec_dup;
+  j["messages_duplicate_detail"] = {{"agents_msgs_duplicate", a.msgs_duplicate},
+                                    {"sim_commands_duplicate", m.sim.commands_duplicate},
+                                    {"recording", rec_dup}};
+  j["publish_failed"] = a.msgs_publish_failed + m.sim.msgs_publish_failed;
+  j["publish_failed_detail"] = {{"agents", a.msgs_publish_failed}, {"simulator", m.sim.msgs_publish_failed}};
   j["messages_rejected"] = a.msgs_rejected + m.sim.msgs_rejected + m.sim.commands_rejected;
   j["messages_rejected_detail"] = {{"agents_msgs_rejected", a.msgs_rejected},
                                    {"sim_msgs_rejected", m.sim.msgs_rejected},

@@ -25,8 +25,13 @@
 //   formation_error_samples       ticks where the formation error could be computed (all followers' states + affine)
 //   convergence_time_s            [s] first t with error < tolerance on all of [t, t + hold_s]; null if never
 //   deadline_misses               sum over agents of agent_status_t.deadline_misses (latest per process)
-//   messages_dropped              agents' msgs_lost + simulator's commands_lost + gaps seen in the recording itself
-//                                 (drone_state_t ticks, agent_pose_t seq); detail in messages_dropped_detail
+//   deadlines_skipped             sum over agents of periods skipped after an overrun (each also a deadline miss)
+//   messages_dropped              numbers never received (SequenceTracker): agents' msgs_lost + simulator's
+//                                 commands_lost + holes in the recording itself (drone_state_t ticks,
+//                                 agent_pose_t seq); detail in messages_dropped_detail
+//   messages_late                 the same streams' messages that arrived after a later one (not dropped); detail
+//   messages_duplicate            the same streams' messages whose number arrived before; detail
+//   publish_failed                publishes LCM refused, agents' + simulator's (Bus publish_failed); detail
 //   messages_rejected             agents' msgs_rejected + simulator's msgs_rejected + commands_rejected; detail
 //   barrier_timeouts              agents' + simulator's; detail
 //   failsafe_events               KIND_FAILSAFE_HOVER + KIND_FAILSAFE_LAND; failsafe_detail {hover, land, resumed, agent_lost}

@@ -19,11 +19,13 @@ void keepMax(std::optional<double>& slot, double v) {
   if (std::isfinite(v) && (!slot || v > *slot)) slot = v;
 }
 
-// Counts numbers skipped between consecutive values of a per-sender counter
-// (tick or seq) as read; a value going backwards (reordering) counts nothing.
-void countGap(std::optional<int64_t>& last, int64_t now, int64_t& gaps) {
-  if (last && now > *last + 1) gaps += now - *last - 1;
-  last = std::max(now, last.value_or(now));
+// The recording's own view of a per-sender counter (tick or seq): holes are
+// lost, a number read after a later one is late, a repeat is a duplicate.
+void countSeq(SequenceTracker& t, int64_t seq, std::optional<int64_t> tick, int64_t& lost, DroneMetrics& m) {
+  const SequenceCounts d = t.observeChange(seq, tick);
+  lost += d.lost;
+  m.observed_late += d.late;
+  m.observed_duplicate += d.duplicate;
 }
 
 }  // namespace
@@ -116,7 +118,7 @@ void RunAccumulator::onState(const swarmmsg::drone_state_t& m) {
   const DroneSample sample = droneSampleOf(m);
   if (!accept(m.drone_id, sample.p_W.allFinite() && sample.v_W.allFinite(), m.tick, m.utime)) return;
   AgentTrack& t = agent(m.drone_id);
-  countGap(t.last_state_tick, m.tick, t.m.observed_state_gaps);
+  countSeq(t.state_ticks, m.tick, std::nullopt, t.m.observed_state_gaps, t.m);
   store(m.tick, m.utime, &TickFrame::states, m.drone_id, sample);
 }
 
@@ -125,7 +127,7 @@ void RunAccumulator::onPose(const swarmmsg::agent_pose_t& m) {
   const bool finite = sample.p_W.allFinite() && sample.v_W.allFinite() && sample.a_W.allFinite();
   if (!accept(m.agent_id, finite, m.tick, m.utime)) return;
   AgentTrack& t = agent(m.agent_id);
-  countGap(t.last_pose_seq, m.seq, t.m.observed_pose_gaps);
+  countSeq(t.pose_seqs, m.seq, m.tick, t.m.observed_pose_gaps, t.m);
   store(m.tick, m.utime, &TickFrame::poses, m.agent_id, sample);
 }
 

@@ -19,6 +19,7 @@
 #include <set>
 #include <vector>
 
+#include "common/sequence_tracker.hpp"
 #include "run_decoder.hpp"
 #include "run_metrics.hpp"
 #include "series_analysis.hpp"
@@ -68,7 +69,7 @@ class RunAccumulator {
   struct AgentTrack {  // running per-agent extremes
     DroneMetrics m;
     std::optional<Eigen::Vector3d> last_p_W;
-    std::optional<int64_t> last_state_tick, last_pose_seq;
+    SequenceTracker state_ticks, pose_seqs;  // holes, late and duplicates in what was read
   };
 
   /// A tick's frame, or null when the message is late (counted).

@@ -38,8 +38,10 @@ struct DroneMetrics {
   int64_t avoiding_ticks = 0;                     // ticks with FLAG_AVOIDING
   int64_t reconfiguring_ticks = 0;                // ticks with FLAG_RECONFIGURING (paper eq. 17 acted)
   int failsafe_events = 0;                        // KIND_FAILSAFE_HOVER/LAND for this drone
-  int64_t observed_state_gaps = 0;                // ticks missing between consecutive drone_state_t
-  int64_t observed_pose_gaps = 0;                 // agent_pose_t.seq numbers missing in what was read
+  int64_t observed_state_gaps = 0;                // drone_state_t ticks never read (SequenceTracker: lost)
+  int64_t observed_pose_gaps = 0;                 // agent_pose_t.seq numbers never read (lost)
+  int64_t observed_late = 0;                      // states and poses read after a later one (not lost)
+  int64_t observed_duplicate = 0;                 // states and poses whose number was read before
 };
 
 struct AvoidanceEpisode {
@@ -67,7 +69,10 @@ struct SimCounters {  // last sim_status_t
   double realtime_factor = 0.0;
   double tick_cost_mean_us = 0.0, tick_cost_max_us = 0.0;
   int64_t commands_applied = 0, commands_rejected = 0, barrier_timeouts = 0, msgs_rejected = 0, msgs_sent = 0;
-  int64_t commands_lost = 0;  // gaps in the agents' command sequence numbers
+  int64_t commands_lost = 0;       // agents' command sequence numbers never received
+  int64_t commands_late = 0;       // commands overtaken by a later one (not lost)
+  int64_t commands_duplicate = 0;  // commands whose sequence number arrived before
+  int64_t msgs_publish_failed = 0; // publishes LCM refused
 };
 
 struct IngestStats {  // how the stream fed to the accumulator looked

@@ -9,6 +9,10 @@ AgentCounters& AgentCounters::operator+=(const AgentCounters& o) {
   msgs_sent += o.msgs_sent;
   msgs_rejected += o.msgs_rejected;
   msgs_lost += o.msgs_lost;
+  msgs_late += o.msgs_late;
+  msgs_duplicate += o.msgs_duplicate;
+  msgs_publish_failed += o.msgs_publish_failed;
+  deadlines_skipped += o.deadlines_skipped;
   barrier_timeouts += o.barrier_timeouts;
   return *this;
 }

@@ -17,6 +17,10 @@ struct AgentCounters {
   int64_t msgs_sent = 0;
   int64_t msgs_rejected = 0;
   int64_t msgs_lost = 0;
+  int64_t msgs_late = 0;
+  int64_t msgs_duplicate = 0;
+  int64_t msgs_publish_failed = 0;
+  int64_t deadlines_skipped = 0;
   int64_t barrier_timeouts = 0;
   AgentCounters& operator+=(const AgentCounters& o);
 };

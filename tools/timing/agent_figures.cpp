@@ -23,6 +23,8 @@ std::vector<AgentFigures> agentFigures(const RunLog& log, const LaunchResult& ru
     f.realtime = p->realtime;
     f.ticks = s.ticks;
     f.deadline_misses = s.deadline_misses;
+    f.deadlines_skipped = s.deadlines_skipped;
+    f.tick_rate_hz = s.tick_rate_hz;
     f.period_mean_us = s.period_mean_us;
     f.period_p99_us = s.period_p99_us;
     f.period_max_us = s.period_max_us;
@@ -35,6 +37,9 @@ std::vector<AgentFigures> agentFigures(const RunLog& log, const LaunchResult& ru
     f.msgs_sent = s.msgs_sent;
     f.msgs_lost = s.msgs_lost;
     f.msgs_rejected = s.msgs_rejected;
+    f.msgs_late = s.msgs_late;
+    f.msgs_duplicate = s.msgs_duplicate;
+    f.msgs_publish_failed = s.msgs_publish_failed;
     if (p->first_running && p->last_running && p->last_running->wall_utime > p->first_running->wall_utime)
       f.receive_rate_hz = static_cast<double>(p->last_running->msgs_received - p->first_running->msgs_received) /
                           ((p->last_running->wall_utime - p->first_running->wall_utime) * 1e-6);
@@ -65,11 +70,18 @@ Spread spreadOf(std::vector<double> v) {
 FleetFigures fleetFigures(const std::vector<AgentFigures>& agents, double period_us) {
   FleetFigures f;
   f.agents = static_cast<int>(agents.size());
-  std::vector<double> rate, p99err, late50, late99, comp, rx, cpu, wake, rss, anon, pss;
-  f.loop_rate_min_hz = agents.empty() ? 0 : 1e300;
+  std::vector<double> rate, tick_rate, p99err, late50, late99, comp, rx, cpu, wake, rss, anon, pss;
+  f.loop_rate_min_hz = f.tick_rate_min_hz = agents.empty() ? 0 : 1e300;
   for (const AgentFigures& a : agents) {
     f.ticks += a.ticks;
     f.deadline_misses += a.deadline_misses;
+    f.deadlines_skipped += a.deadlines_skipped;
+    f.msgs_lost += a.msgs_lost;
+    f.msgs_late += a.msgs_late;
+    f.msgs_duplicate += a.msgs_duplicate;
+    f.msgs_publish_failed += a.msgs_publish_failed;
+    tick_rate.push_back(a.tick_rate_hz);
+    f.tick_rate_min_hz = std::min(f.tick_rate_min_hz, a.tick_rate_hz);
     const double hz = a.period_mean_us > 0 ? 1e6 / a.period_mean_us : 0;
     rate.push_back(hz);
     f.loop_rate_min_hz = std::min(f.loop_rate_min_hz, hz);
@@ -94,7 +106,9 @@ FleetFigures fleetFigures(const std::vector<AgentFigures>& agents, double period
     f.mlocked += a.mlocked;
     f.not_done += !a.done;
   }
-  f.miss_rate = f.ticks > 0 ? static_cast<double>(f.deadline_misses) / static_cast<double>(f.ticks) : 0;
+  f.deadlines = f.ticks + f.deadlines_skipped;
+  f.miss_rate = f.deadlines > 0 ? static_cast<double>(f.deadline_misses) / static_cast<double>(f.deadlines) : 0;
+  f.tick_rate_hz = spreadOf(tick_rate);
   f.loop_rate_hz = spreadOf(rate).mean;
   f.period_p99_error_us = spreadOf(p99err);
   f.lateness_p50_us = spreadOf(late50);

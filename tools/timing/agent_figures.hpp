@@ -22,11 +22,13 @@ struct AgentFigures {
   std::string scheduling;         // what /proc shows for all its threads
   bool mlocked = false;           // VmLck > 0
   std::string cpus;               // affinity
-  int64_t ticks = 0, deadline_misses = 0;
+  int64_t ticks = 0, deadline_misses = 0, deadlines_skipped = 0;  // misses counted strictly (LoopStats)
+  double tick_rate_hz = 0;        // achieved, as the agent measured it
   double period_mean_us = 0, period_p99_us = 0, period_max_us = 0;
   double lateness_p50_us = 0, lateness_p99_us = 0, lateness_max_us = 0;
   double compute_mean_us = 0, compute_max_us = 0;
   int64_t msgs_received = 0, msgs_sent = 0, msgs_lost = 0, msgs_rejected = 0;
+  int64_t msgs_late = 0, msgs_duplicate = 0, msgs_publish_failed = 0;
   double receive_rate_hz = 0;     // messages accepted per second while RUNNING
   std::optional<WindowUse> use;   // CPU and memory over the flying window
 };
@@ -43,8 +45,12 @@ Spread spreadOf(std::vector<double> values);
 
 struct FleetFigures {
   int agents = 0;
-  int64_t ticks = 0, deadline_misses = 0;
-  double miss_rate = 0;            // deadline_misses / ticks
+  int64_t ticks = 0, deadline_misses = 0, deadlines_skipped = 0;
+  int64_t deadlines = 0;           // ticks + deadlines_skipped: every deadline that came due
+  double miss_rate = 0;            // deadline_misses / deadlines
+  Spread tick_rate_hz;             // achieved tick rate over agents (median, max; min in tick_rate_min_hz)
+  double tick_rate_min_hz = 0;
+  int64_t msgs_lost = 0, msgs_late = 0, msgs_duplicate = 0, msgs_publish_failed = 0;
   double loop_rate_hz = 0;         // mean over agents of 1 / period_mean
   double loop_rate_min_hz = 0;     // the slowest agent's
   Spread period_p99_error_us;      // |p99 period - nominal period| over agents

@@ -21,20 +21,24 @@ struct PublisherAudit {
   std::string name;          // "sim", "agent 12"
   int64_t reported = 0;      // messages it says it published
   int64_t logged = 0;        // messages of it in the log
-  int64_t seq_gaps = 0;      // holes in its sequences seen in the log
+  int64_t publish_failed = 0;  // publishes it says LCM refused (never sent, so never logged)
+  int64_t seq_gaps = 0;      // holes in its sequences seen in the log (never logged)
+  int64_t seq_late = 0;      // logged after a later one of the same sequence (not missing)
+  int64_t seq_duplicate = 0; // logged twice
   bool exact = false;        // every process of it reported its final count
   int64_t missing() const { return exact ? reported - logged : 0; }
 };
 
 struct LogAudit {
   std::vector<PublisherAudit> publishers;
-  int64_t reported = 0, logged = 0, missing = 0, seq_gaps = 0;
+  int64_t reported = 0, logged = 0, missing = 0, publish_failed = 0, seq_gaps = 0, seq_late = 0, seq_duplicate = 0;
   int inexact_publishers = 0;  // processes that died or were killed: not compared
   UdpCounters kernel;          // UDP counter differences over the run (this namespace)
-  /// True when every exact publisher is complete in the log, no sequence has
-  /// a hole and the kernel dropped nothing.
+  /// True when every exact publisher is complete in the log, no publish
+  /// failed, no sequence has a hole and the kernel dropped nothing.
   bool complete() const {
-    return missing == 0 && seq_gaps == 0 && (!kernel.valid || (kernel.rcvbuf_errors == 0 && kernel.in_errors == 0));
+    return missing == 0 && publish_failed == 0 && seq_gaps == 0 &&
+           (!kernel.valid || (kernel.rcvbuf_errors == 0 && kernel.in_errors == 0));
   }
 };
 

@@ -1,22 +1,24 @@
 #include "run_log.hpp"
 
+#include <optional>
+
 #include "bridge/channels.hpp"
+#include "common/sequence_tracker.hpp"
 #include "log_reader.hpp"
 #include "run_decoder.hpp"
 
 namespace swarm::timing {
 namespace {
 
-// Counts the messages missing from one sequence (a restart begins again at a
-// lower number and is not a gap).
+// One SequenceTracker per sequence key (channel, or channel/source for the
+// shared affine channel); each arrival's change goes to its publisher.
 struct SeqTrack {
-  std::map<std::string, int64_t> last;
-  int64_t gapsAfter(const std::string& key, int64_t seq) {
-    auto it = last.find(key);
-    int64_t gaps = 0;
-    if (it != last.end() && seq > it->second + 1) gaps = seq - it->second - 1;
-    last[key] = seq;
-    return gaps;
+  std::map<std::string, SequenceTracker> by_key;
+  void observe(const std::string& key, int64_t seq, std::optional<int64_t> tick, PublisherLog& pub) {
+    const SequenceCounts d = by_key[key].observeChange(seq, tick);
+    pub.seq_gaps += d.lost;
+    pub.seq_late += d.late;
+    pub.seq_duplicate += d.duplicate;
   }
 };
 
@@ -50,22 +52,22 @@ RunLog readRunLog(const std::string& path) {
     if (!out.sim_last || m.wall_utime >= out.sim_last->wall_utime) out.sim_last = m;
   };
   dec.on_tick = [&](const swarmmsg::sim_tick_t& m, int64_t) {
-    out.sim.seq_gaps += seqs.gapsAfter(channel, m.tick);
+    seqs.observe(channel, m.tick, std::nullopt, out.sim);
     if (!m.running) return;
     ++out.running_ticks;
     if (m.tick == 0 || out.first_tick_wall_us == 0) out.first_tick_wall_us = m.wall_utime;
     out.last_tick_wall_us = m.wall_utime;
   };
-  dec.on_sense = [&](const swarmmsg::drone_sense_t& m, int64_t) { out.sim.seq_gaps += seqs.gapsAfter(channel, m.tick); };
+  dec.on_sense = [&](const swarmmsg::drone_sense_t& m, int64_t) { seqs.observe(channel, m.tick, std::nullopt, out.sim); };
   dec.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) {
-    out.agent_publishers[m.agent_id].seq_gaps += seqs.gapsAfter(channel, m.seq);
+    seqs.observe(channel, m.seq, m.tick, out.agent_publishers[m.agent_id]);
   };
   dec.on_command = [&](const swarmmsg::command_t& m, int64_t) {
-    out.agent_publishers[m.drone_id].seq_gaps += seqs.gapsAfter(channel, m.seq);
+    seqs.observe(channel, m.seq, m.tick, out.agent_publishers[m.drone_id]);
   };
   dec.on_affine = [&](const swarmmsg::affine_t& m, int64_t) {
     affine_source = m.source_id;
-    out.agent_publishers[m.source_id].seq_gaps += seqs.gapsAfter(channel + "/" + std::to_string(m.source_id), m.seq);
+    seqs.observe(channel + "/" + std::to_string(m.source_id), m.seq, m.tick, out.agent_publishers[m.source_id]);
   };
 
   logio::LogEvent ev;

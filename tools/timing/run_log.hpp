@@ -37,9 +37,10 @@ struct AgentProcessLog {
 /// Messages of one publisher found in the log.
 struct PublisherLog {
   int64_t logged = 0;
-  // Jumps in its per-channel sequence (POSE/CMD/AFFINE seq, SENSE/TICK tick):
-  // messages missing between two that are in the log.
-  int64_t seq_gaps = 0;
+  // Its per-channel sequences (POSE/CMD/AFFINE seq, SENSE/TICK tick) as the
+  // log holds them, by SequenceTracker's rule: numbers never logged (holes),
+  // logged after a later one (late, not missing), logged twice (duplicate).
+  int64_t seq_gaps = 0, seq_late = 0, seq_duplicate = 0;
   std::map<std::string, int64_t> per_kind;  // "POSE" -> count
 };
 

@@ -41,12 +41,17 @@ json agentJson(const AgentFigures& a) {
           {"cpus", a.cpus},
           {"ticks", a.ticks},
           {"deadline_misses", a.deadline_misses},
+          {"deadlines_skipped", a.deadlines_skipped},
+          {"tick_rate_hz", a.tick_rate_hz},
           {"period_us", {{"mean", a.period_mean_us}, {"p99", a.period_p99_us}, {"max", a.period_max_us}}},
           {"lateness_us", {{"p50", a.lateness_p50_us}, {"p99", a.lateness_p99_us}, {"max", a.lateness_max_us}}},
           {"compute_us", {{"mean", a.compute_mean_us}, {"max", a.compute_max_us}}},
           {"msgs_received", a.msgs_received},
           {"msgs_sent", a.msgs_sent},
           {"msgs_lost", a.msgs_lost},
+          {"msgs_late", a.msgs_late},
+          {"msgs_duplicate", a.msgs_duplicate},
+          {"msgs_publish_failed", a.msgs_publish_failed},
           {"msgs_rejected", a.msgs_rejected},
           {"receive_rate_hz", a.receive_rate_hz},
           {"use", useJson(a.use)}};
@@ -55,19 +60,25 @@ json agentJson(const AgentFigures& a) {
 json auditJson(const LogAudit& a) {
   json pubs = json::array();
   for (const PublisherAudit& p : a.publishers)
-    if (!p.exact || p.missing() != 0 || p.seq_gaps != 0)
+    if (!p.exact || p.missing() != 0 || p.seq_gaps != 0 || p.publish_failed != 0)
       pubs.push_back({{"publisher", p.name},
                       {"reported", p.reported},
                       {"logged", p.logged},
                       {"missing", p.missing()},
+                      {"publish_failed", p.publish_failed},
                       {"seq_gaps", p.seq_gaps},
+                      {"seq_late", p.seq_late},
+                      {"seq_duplicate", p.seq_duplicate},
                       {"exact", p.exact}});
   return {{"complete", a.complete()},
           {"publishers", a.publishers.size()},
           {"reported", a.reported},
           {"logged", a.logged},
           {"missing", a.missing},
+          {"publish_failed", a.publish_failed},
           {"seq_gaps", a.seq_gaps},
+          {"seq_late", a.seq_late},
+          {"seq_duplicate", a.seq_duplicate},
           {"inexact_publishers", a.inexact_publishers},
           {"kernel_udp",
            {{"valid", a.kernel.valid},
@@ -128,7 +139,16 @@ json timingJson(const TimingResult& r) {
   j["fleet"] = {{"agents", f.agents},
                 {"ticks", f.ticks},
                 {"deadline_misses", f.deadline_misses},
+                {"deadlines_skipped", f.deadlines_skipped},
+                {"deadlines", f.deadlines},
                 {"miss_rate", f.miss_rate},
+                {"miss_rate_counts", "deadline_misses / deadlines: late ticks and skipped periods (strict)"},
+                {"tick_rate_hz", spreadJson(f.tick_rate_hz)},
+                {"tick_rate_min_hz", f.tick_rate_min_hz},
+                {"msgs_lost", f.msgs_lost},
+                {"msgs_late", f.msgs_late},
+                {"msgs_duplicate", f.msgs_duplicate},
+                {"msgs_publish_failed", f.msgs_publish_failed},
                 {"loop_rate_hz", f.loop_rate_hz},
                 {"loop_rate_min_hz", f.loop_rate_min_hz},
                 {"period_p99_error_us", spreadJson(f.period_p99_error_us)},
@@ -162,6 +182,9 @@ json timingJson(const TimingResult& r) {
                     {"commands_applied", s.commands_applied},
                     {"commands_rejected", s.commands_rejected},
                     {"commands_lost", s.commands_lost},
+                    {"commands_late", s.commands_late},
+                    {"commands_duplicate", s.commands_duplicate},
+                    {"msgs_publish_failed", s.msgs_publish_failed},
                     {"use", useJson(r.sim.use)}};
   j["logger"] = useJson(r.logger);
   json b;
@@ -238,6 +261,9 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
   std::snprintf(line, sizeof line, "  %-34s %12.3f %12.3f | %12s %9s\n", "loop rate [Hz] (mean, slowest)", f.loop_rate_hz,
                 f.loop_rate_min_hz, hb ? "" : "-", "");
   out << line;
+  std::snprintf(line, sizeof line, "  %-34s %12.3f %12.3f | %12s %9s\n", "achieved tick rate [Hz] (median, min)",
+                f.tick_rate_hz.median, f.tick_rate_min_hz, "", "");
+  out << line;
   row("period p99 error [us]", f.period_p99_error_us.median, f.period_p99_error_us.max,
       hb ? base->period_p99_error_us : 0, hb);
   row("period max [us]", f.period_max_us, f.period_max_us, hb ? base->period_us.max : 0, hb);
@@ -252,8 +278,10 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
   row("VmRSS [MB]", f.vm_rss_mb.median, f.vm_rss_mb.max, 0, false);
   row("RssAnon (private) [MB]", f.rss_anon_mb.median, f.rss_anon_mb.max, 0, false);
   row("Pss (shared pages split) [MB]", f.pss_mb.median, f.pss_mb.max, 0, false);
-  std::snprintf(line, sizeof line, "  deadline misses: %lld of %lld ticks (%.3f%%)", static_cast<long long>(f.deadline_misses),
-                static_cast<long long>(f.ticks), 100 * f.miss_rate);
+  std::snprintf(line, sizeof line,
+                "  deadline misses (strict): %lld of %lld deadlines (%.3f%%): %lld ticks executed, %lld periods skipped",
+                static_cast<long long>(f.deadline_misses), static_cast<long long>(f.deadlines), 100 * f.miss_rate,
+                static_cast<long long>(f.ticks), static_cast<long long>(f.deadlines_skipped));
   out << line;
   if (base)
     out << "; bare loop " << base->misses << " of " << base->lateness_us.count << " wake-ups a whole period late";
@@ -295,12 +323,21 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
   }
   const LogAudit& a = r.audit;
   std::snprintf(line, sizeof line,
-                "  messages: %lld published (as reported), %lld in the log, %lld missing, %lld sequence holes; kernel UDP "
-                "receive-buffer drops %lld%s\n",
-                static_cast<long long>(a.reported), static_cast<long long>(a.logged), static_cast<long long>(a.missing),
-                static_cast<long long>(a.seq_gaps), static_cast<long long>(a.kernel.rcvbuf_errors),
+                "  messages: %lld published (as reported), %lld publish failures, %lld in the log, %lld missing; in the log "
+                "%lld sequence holes, %lld late, %lld duplicate; kernel UDP receive-buffer drops %lld%s\n",
+                static_cast<long long>(a.reported), static_cast<long long>(a.publish_failed),
+                static_cast<long long>(a.logged), static_cast<long long>(a.missing), static_cast<long long>(a.seq_gaps),
+                static_cast<long long>(a.seq_late), static_cast<long long>(a.seq_duplicate),
+                static_cast<long long>(a.kernel.rcvbuf_errors),
                 a.inexact_publishers ? (" (" + std::to_string(a.inexact_publishers) + " publishers without a final count)").c_str()
                                      : "");
+  out << line;
+  std::snprintf(line, sizeof line,
+                "            received: agents counted %lld neighbour poses lost, %lld late, %lld duplicate; simulator "
+                "%lld commands lost, %lld late, %lld duplicate\n",
+                static_cast<long long>(f.msgs_lost), static_cast<long long>(f.msgs_late),
+                static_cast<long long>(f.msgs_duplicate), static_cast<long long>(s.commands_lost),
+                static_cast<long long>(s.commands_late), static_cast<long long>(s.commands_duplicate));
   out << line;
   if (r.channel_audit.is_object())
     out << "            swarm-launch log audit: " << r.channel_audit.value("status", std::string("?")) << ", "
@@ -311,13 +348,15 @@ void printTimingTable(const TimingResult& r, bool per_agent, std::ostream& out) 
         << r.metrics.value("messages_dropped_detail", json(nullptr)).dump() << "\n";
   if (per_agent) {
     out << "\n";
-    std::snprintf(line, sizeof line, "  %5s %7s %6s %9s %9s %9s %8s %8s %8s %8s %8s %9s %6s %6s\n", "id", "ticks", "miss",
-                  "per mean", "per p99", "per max", "late p50", "late p99", "late max", "cmp mean", "cmp max", "rx [/s]",
+    std::snprintf(line, sizeof line, "  %5s %7s %6s %6s %7s %9s %9s %9s %8s %8s %8s %8s %8s %9s %6s %6s\n", "id", "ticks",
+                  "miss", "skip", "rate Hz", "per mean", "per p99", "per max", "late p50", "late p99", "late max", "cmp mean", "cmp max", "rx [/s]",
                   "cpu%", "rss MB");
     out << line;
     for (const AgentFigures& ag : r.agents) {
-      std::snprintf(line, sizeof line, "  %5d %7lld %6lld %9.0f %9.0f %9.0f %8.0f %8.0f %8.0f %8.0f %8.0f %9.0f %6.1f %6.1f\n",
-                    ag.id, static_cast<long long>(ag.ticks), static_cast<long long>(ag.deadline_misses), ag.period_mean_us,
+      std::snprintf(line, sizeof line,
+                    "  %5d %7lld %6lld %6lld %7.2f %9.0f %9.0f %9.0f %8.0f %8.0f %8.0f %8.0f %8.0f %9.0f %6.1f %6.1f\n", ag.id,
+                    static_cast<long long>(ag.ticks), static_cast<long long>(ag.deadline_misses),
+                    static_cast<long long>(ag.deadlines_skipped), ag.tick_rate_hz, ag.period_mean_us,
                     ag.period_p99_us, ag.period_max_us, ag.lateness_p50_us, ag.lateness_p99_us, ag.lateness_max_us,
                     ag.compute_mean_us, ag.compute_max_us, ag.receive_rate_hz, ag.use ? 100 * ag.use->cpu_cores : 0.0,
                     ag.use ? ag.use->vm_rss_kb / 1024.0 : 0.0);
