@@ -184,6 +184,9 @@ void FaultTest::takeMetrics(const nlohmann::json& m) {
   row_["collisions"] = num("collisions");
   row_["messages_rejected"] = num("messages_rejected");
   row_["messages_dropped"] = num("messages_dropped");
+  row_["messages_late"] = num("messages_late");
+  row_["messages_duplicate"] = num("messages_duplicate");
+  row_["publish_failed"] = num("publish_failed");
   row_["formation_error_final_m"] = num("formation_error_final_m");
   row_["min_interdrone_distance_m"] = num("min_interdrone_distance_m");
   row_["convergence_time_s"] = num("convergence_time_s");
@@ -193,8 +196,8 @@ void FaultTest::takeMetrics(const nlohmann::json& m) {
 
 void FaultTest::TearDown() {
   if (!row_.contains("fault")) return;  // nothing was described: not a fault row
-  for (const char* k : {"collisions", "messages_rejected", "messages_dropped", "formation_error_final_m",
-                        "min_interdrone_distance_m"})
+  for (const char* k : {"collisions", "messages_rejected", "messages_dropped", "messages_late", "messages_duplicate",
+                        "publish_failed", "formation_error_final_m", "min_interdrone_distance_m"})
     if (!row_.contains(k)) row_[k] = nullptr;
   row_["passed"] = !HasFailure();
   const std::string dir = resultsDir();

@@ -58,6 +58,7 @@ TEST(FaultTable, MarkdownHasTheColumnsAndOneLinePerRow) {
   EXPECT_NE(md.find("| fault | injected | what the swarm did | collisions | messages rejected |"), std::string::npos);
   EXPECT_NE(md.find("| loss | 5% | converged | 0 | 12 |"), std::string::npos);
   EXPECT_NE(md.find("| kill | - | - | - | - |"), std::string::npos);
+  EXPECT_NE(md.find("| messages lost | messages late | messages duplicate | publish failures |"), std::string::npos);
   EXPECT_NE(md.find("FAIL"), std::string::npos);
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4);
 }

@@ -143,6 +143,11 @@ class NetworkFaults : public FaultTest {
     judge(m, must_converge);
   }
 
+  /// A count of the row; -1 when the run gave none (so a bound on it fails).
+  int64_t rowCount(const char* key) const {
+    return row_.contains(key) && row_[key].is_number_integer() ? row_[key].get<int64_t>() : -1;
+  }
+
   /// The swarm's side: safe always; converged when the fault is within spec.
   void judge(const nlohmann::json& m, bool must_converge) {
     ASSERT_TRUE(m.contains("collisions")) << "no metrics";
@@ -161,8 +166,10 @@ class NetworkFaults : public FaultTest {
               ", final formation error " + fmt(final_m, 3) + " m (tolerance " + fmt(kTolerance_m, 1) +
               "), closest pair " + fmt(m["min_interdrone_distance_m"].get<double>()) + " m, failsafes " +
               std::to_string(m.value("failsafe_events", 0)) + "; agents counted " +
-              std::to_string(d.value("agents_msgs_lost", 0)) + " neighbour poses lost, simulator " +
-              std::to_string(d.value("sim_commands_lost", 0)) + " commands lost.");
+              std::to_string(d.value("agents_msgs_lost", 0)) + " neighbour poses lost, " +
+              std::to_string(m["messages_late_detail"].value("agents_msgs_late", 0)) + " late, " +
+              std::to_string(m["messages_duplicate_detail"].value("agents_msgs_duplicate", 0)) +
+              " duplicate; simulator " + std::to_string(d.value("sim_commands_lost", 0)) + " commands lost.");
   }
 };
 
@@ -180,11 +187,17 @@ TEST_F(NetworkFaults, Delay50msJitter) {
 
 TEST_F(NetworkFaults, Duplication) {
   relayCase("duplication", "10% of packets delivered twice", "fault_duplicate", {0, 0, 0, 0.10, 0}, 11, true);
+  // Duplicates are counted as such, never as lost (the relay drops nothing).
+  EXPECT_EQ(rowCount("messages_dropped"), 0) << row_.dump();
+  EXPECT_GT(rowCount("messages_duplicate"), 0) << "the agents saw the duplicated poses";
 }
 
 TEST_F(NetworkFaults, Reordering) {
   relayCase("reordering", "10% of packets held 15 ms so later ones overtake", "fault_reorder", {0, 0, 0, 0, 0.10}, 12,
             true);
+  // 0% loss injected: a pose overtaken by a later one is late, not lost.
+  EXPECT_EQ(rowCount("messages_dropped"), 0) << row_.dump();
+  EXPECT_GT(rowCount("messages_late"), 0) << "the agents saw the overtaken poses";
 }
 
 TEST_F(NetworkFaults, Loss10PercentDelay20ms) {

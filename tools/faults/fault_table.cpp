@@ -62,13 +62,16 @@ std::string cell(const nlohmann::json& row, const std::string& key, int decimals
 
 std::string markdownTable(const std::vector<nlohmann::json>& rows) {
   std::ostringstream o;
-  o << "| fault | injected | what the swarm did | collisions | messages rejected | messages dropped | final formation "
-       "error [m] | closest pair [m] | result |\n";
-  o << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | --- |\n";
+  // Lost, late and duplicate are three counts (SequenceTracker): a message
+  // overtaken by a later one is late, not lost.
+  o << "| fault | injected | what the swarm did | collisions | messages rejected | messages lost | messages late | "
+       "messages duplicate | publish failures | final formation error [m] | closest pair [m] | result |\n";
+  o << "| --- | --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |\n";
   for (const nlohmann::json& r : rows) {
     const bool passed = r.value("passed", false);
     o << "| " << cell(r, "fault") << " | " << cell(r, "injected") << " | " << cell(r, "behaviour") << " | "
       << cell(r, "collisions") << " | " << cell(r, "messages_rejected") << " | " << cell(r, "messages_dropped") << " | "
+      << cell(r, "messages_late") << " | " << cell(r, "messages_duplicate") << " | " << cell(r, "publish_failed") << " | "
       << cell(r, "formation_error_final_m", 3) << " | " << cell(r, "min_interdrone_distance_m", 2) << " | "
       << (passed ? "pass" : "FAIL") << " |\n";
   }

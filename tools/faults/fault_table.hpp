@@ -2,7 +2,8 @@
 // (tests/faults, and any other test that writes rows of the same shape):
 //
 //   {"test", "fault", "injected", "behaviour", "collisions", "messages_rejected",
-//    "messages_dropped", "formation_error_final_m", "min_interdrone_distance_m",
+//    "messages_dropped" (numbers never received), "messages_late", "messages_duplicate",
+//    "publish_failed", "formation_error_final_m", "min_interdrone_distance_m",
 //    "passed", ...}
 //
 // Missing or null values print as "-". Pure: reads files, returns text.
@@ -21,7 +22,8 @@ namespace swarm::faults {
 std::vector<nlohmann::json> readRows(const std::string& dir);
 
 /// The markdown table: fault | injected | what the swarm did | collisions |
-/// messages rejected | messages dropped | final formation error | closest pair | result.
+/// messages rejected | messages lost | messages late | messages duplicate | publish failures |
+/// final formation error | closest pair | result.
 std::string markdownTable(const std::vector<nlohmann::json>& rows);
 
 /// A cell: '|' escaped, newlines as spaces, null/missing as "-".
