@@ -16,7 +16,10 @@ void fromTiming(const timing::TimingResult& r, SweepPoint& p) {
   p.realtime_factor = s.realtime_factor;
   p.ticks = f.ticks;
   p.deadline_misses = f.deadline_misses;
+  p.deadlines = f.deadlines;
+  p.deadlines_skipped = f.deadlines_skipped;
   p.miss_rate = f.miss_rate;
+  p.tick_rate_min_hz = f.tick_rate_min_hz;
   p.loop_rate_min_hz = f.loop_rate_min_hz;
   p.lateness_p99_median_us = f.lateness_p99_us.median;
   p.lateness_max_us = f.lateness_max_us;
@@ -44,6 +47,10 @@ void fromTiming(const timing::TimingResult& r, SweepPoint& p) {
   p.msgs_missing = r.audit.missing;
   p.msgs_reported = r.audit.reported;
   p.kernel_drops = r.audit.kernel.rcvbuf_errors;
+  p.publish_failed = r.audit.publish_failed;
+  p.seq_holes = r.audit.seq_gaps;
+  p.seq_late = r.audit.seq_late;
+  p.seq_duplicate = r.audit.seq_duplicate;
 }
 
 // Lockstep: the simulator waits for every command of a tick before stepping,
@@ -97,7 +104,10 @@ nlohmann::json pointJson(const SweepPoint& p) {
                    {"realtime_factor", p.realtime_factor},
                    {"ticks", p.ticks},
                    {"deadline_misses", p.deadline_misses},
+                   {"deadlines", p.deadlines},
+                   {"deadlines_skipped", p.deadlines_skipped},
                    {"miss_rate", p.miss_rate},
+                   {"tick_rate_min_hz", p.tick_rate_min_hz},
                    {"loop_rate_min_hz", p.loop_rate_min_hz},
                    {"lateness_p99_median_us", p.lateness_p99_median_us},
                    {"lateness_max_us", p.lateness_max_us},
@@ -115,7 +125,14 @@ nlohmann::json pointJson(const SweepPoint& p) {
                    {"sim_vm_rss_mb", p.sim_rss_mb},
                    {"logger_cpu_cores", p.logger_cpu},
                    {"total_cpu_cores", p.total_cpu},
-                   {"messages", {{"reported", p.msgs_reported}, {"missing", p.msgs_missing}, {"kernel_rcvbuf_drops", p.kernel_drops}}}};
+                   {"messages",
+                    {{"reported", p.msgs_reported},
+                     {"missing", p.msgs_missing},
+                     {"kernel_rcvbuf_drops", p.kernel_drops},
+                     {"publish_failed", p.publish_failed},
+                     {"seq_holes", p.seq_holes},
+                     {"seq_late", p.seq_late},
+                     {"seq_duplicate", p.seq_duplicate}}}};
   j["lockstep_sim_s_per_wall_s"] = p.lockstep_factor ? nlohmann::json(*p.lockstep_factor) : nlohmann::json(nullptr);
   if (!p.lockstep_error.empty()) j["lockstep_error"] = p.lockstep_error;
   return j;

@@ -27,8 +27,10 @@ struct SweepPoint {
   std::string error;               // "" when the real-time run gave figures
   // real time
   double realtime_factor = 0;      // simulated s / wall s of the simulator
-  int64_t ticks = 0, deadline_misses = 0;
-  double miss_rate = 0;
+  int64_t ticks = 0, deadline_misses = 0;  // misses counted strictly (late ticks + skipped periods)
+  int64_t deadlines = 0, deadlines_skipped = 0;
+  double miss_rate = 0;                    // deadline_misses / deadlines
+  double tick_rate_min_hz = 0;             // the slowest agent's achieved tick rate
   double loop_rate_min_hz = 0;
   double lateness_p99_median_us = 0, lateness_max_us = 0;
   double bare_lateness_p99_us = 0;  // same-run bare sleep loop
@@ -41,6 +43,8 @@ struct SweepPoint {
   double sim_cpu = 0, sim_rss_mb = 0, logger_cpu = 0;
   double total_cpu = 0;            // [cores] every process of the run
   int64_t msgs_missing = 0, msgs_reported = 0, kernel_drops = 0;
+  int64_t publish_failed = 0;                     // publishes LCM refused, every process
+  int64_t seq_holes = 0, seq_late = 0, seq_duplicate = 0;  // in the log (SequenceTracker)
   // lockstep
   std::optional<double> lockstep_factor;  // simulated s per wall s
   std::string lockstep_error;

@@ -39,7 +39,25 @@ void printSweepTable(const std::vector<SweepPoint>& points, std::ostream& out) {
                   p.anon_median_mb, tick, 100 * p.sim_cpu, p.sim_rss_mb, p.total_cpu, ls);
     out << line;
   }
-  out << "  RTF: simulated s / wall s in real time; miss%: agent ticks whose compute ended after the next deadline;\n"
+  // Every measured drop, per point: what the kernel, LCM and the log lost.
+  std::snprintf(line, sizeof line, "\n%5s %10s %10s %9s %10s %9s %8s %8s %8s %9s\n", "N", "deadlines", "skipped",
+                "rate min", "published", "missing", "pub fail", "kernel", "holes", "late/dup");
+  out << line;
+  for (const SweepPoint& p : points) {
+    if (!p.error.empty()) continue;
+    char ld[32];
+    std::snprintf(ld, sizeof ld, "%lld/%lld", static_cast<long long>(p.seq_late), static_cast<long long>(p.seq_duplicate));
+    std::snprintf(line, sizeof line, "%5d %10lld %10lld %9.2f %10lld %9lld %8lld %8lld %8lld %9s\n", p.agents,
+                  static_cast<long long>(p.deadlines), static_cast<long long>(p.deadlines_skipped), p.tick_rate_min_hz,
+                  static_cast<long long>(p.msgs_reported), static_cast<long long>(p.msgs_missing),
+                  static_cast<long long>(p.publish_failed), static_cast<long long>(p.kernel_drops),
+                  static_cast<long long>(p.seq_holes), ld);
+    out << line;
+  }
+  out << "  RTF: simulated s / wall s in real time; miss%: deadlines passed without their tick's output (late ticks\n"
+         "  and periods skipped after an overrun) over all deadlines; rate min: the slowest agent's achieved tick rate [Hz];\n"
+         "  published/missing: messages the processes reported / not in the log; pub fail: publishes LCM refused;\n"
+         "  kernel: UDP receive-buffer drops; holes/late/dup: sequence numbers never logged / logged late / twice;\n"
          "  late99: median over agents of the p99 wake-up lateness; bare99: a bare clock_nanosleep loop's, same run;\n"
          "  e2e: state published -> command received (simulator); rx/s: messages accepted per agent per second;\n"
          "  wake/s: voluntary context switches per agent process per second; rss: VmRSS (shared libraries included),\n"
