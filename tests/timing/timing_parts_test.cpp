@@ -104,6 +104,35 @@ TEST(FleetFigures, MissRateAndSlowestAgent) {
   EXPECT_DOUBLE_EQ(f.period_p99_error_us.max, 1000.0);
 }
 
+TEST(FleetFigures, SkippedPeriodsAreDeadlinesAndMisses) {
+  // Agent a stalled once for five periods: 1 late tick + 4 periods skipped,
+  // all five counted as misses by the agent (LoopStats); the fleet's rate is
+  // over every deadline that came due, not over the ticks that ran.
+  timing::AgentFigures a, b;
+  a.ticks = 996;
+  a.deadlines_skipped = 4;
+  a.deadline_misses = 5;
+  a.tick_rate_hz = 99.6;
+  b.ticks = 1000;
+  b.tick_rate_hz = 100.0;
+  const timing::FleetFigures f = timing::fleetFigures({a, b}, 10000);
+  EXPECT_EQ(f.deadlines, 2000);
+  EXPECT_EQ(f.deadlines_skipped, 4);
+  EXPECT_DOUBLE_EQ(f.miss_rate, 5.0 / 2000.0);
+  EXPECT_DOUBLE_EQ(f.tick_rate_min_hz, 99.6);
+}
+
+TEST(LogAudit, PublishFailuresMakeTheLogIncomplete) {
+  timing::UdpCounters k;
+  k.valid = true;
+  timing::RunLog log = logWithOneAgent(300, 300, true);
+  ASSERT_TRUE(timing::auditLog(log, {1}, k).complete());
+  for (auto& [key, p] : log.agents) p.last->msgs_publish_failed = 2;
+  const timing::LogAudit a = timing::auditLog(log, {1}, k);
+  EXPECT_EQ(a.publish_failed, 2);
+  EXPECT_FALSE(a.complete()) << "a publish that failed never reached the log";
+}
+
 // A run whose log holds the figures: simulator and agent statuses, a complete audit.
 timing::TimingResult measuredRun() {
   timing::TimingResult r;
