@@ -8,9 +8,10 @@
 //
 // CI flies the scalable grid with kAgents agents in lockstep (every agent
 // publishes every tick, the simulator waits for them: the same message load
-// per simulated second as real time, without the timing). The 100-agent
-// real-time figure is measured with swarm-timing (see the report in the
-// README's reliability section).
+// per simulated second as real time, without the timing). A 100-agent
+// real-time run on 2 cores may lose messages (the kernel drops datagrams
+// when a receive buffer is full): the second test does not ask it to lose
+// none, but that the launcher's audit says exactly what the log lacks.
 #include <filesystem>
 
 #include "fault_support.hpp"
@@ -93,6 +94,55 @@ TEST_F(NothingLost, LoggerHoldsEveryPublishedMessage) {
             " messages the simulator and " + std::to_string(kAgents) + " agents reported publishing (" +
             std::to_string(a.missing) + " missing, " + std::to_string(a.seq_gaps) +
             " sequence holes); kernel UDP receive-buffer drops " + std::to_string(a.kernel.rcvbuf_errors) + ".");
+}
+
+TEST_F(NothingLost, HundredAgentsInRealTimeReportExactlyWhatTheLogLacks) {
+  constexpr int kMany = 100;
+  constexpr double kSeconds = 10.0;
+  describe("what is lost is reported (" + std::to_string(kMany) + " agents, real time)",
+           "none: config/scenarios/scale_grid.yaml --agents " + std::to_string(kMany) + ", real time, " +
+               fmt(kSeconds, 0) + " s on 2 cores; the launcher's per-channel audit against the log");
+  const std::string dir = freshDir("fault_hundred_agents_audit");
+  const auto r = runLaunch({source("config/scenarios/scale_grid.yaml"), "--agents", std::to_string(kMany), "--mode",
+                            "realtime", "--duration", fmt(kSeconds, 0), "--no-report", "--allow-incomplete-log",
+                            "--quiet"},
+                           dir, 300.0);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json la = readJson(dir + "/log_audit.json");
+  ASSERT_TRUE(la.contains("channels")) << la.dump(1).substr(0, 2000);
+  EXPECT_TRUE(la["unreported_processes"].empty()) << la["unreported_processes"].dump();
+
+  // Counted another way: every channel's "logged" is what the log holds, and
+  // "missing" is what was published and is not there.
+  ASSERT_EQ(la["unverified_channels"].get<int>(), 0);
+  const std::map<std::string, int64_t> counted = channelCounts(dir + "/swarm.lcmlog");
+  int64_t published = 0, logged = 0, missing = 0;
+  for (const auto& [channel, t] : la["channels"].items()) {
+    const int64_t in_log = counted.count(channel) ? counted.at(channel) : 0;
+    EXPECT_EQ(t["logged"].get<int64_t>(), in_log) << channel;
+    // (a duplicate is logged twice but published once; channels without
+    // sequence numbers have no duplicate count)
+    const int64_t dup = t["duplicate"].is_null() ? 0 : t["duplicate"].get<int64_t>();
+    EXPECT_EQ(t["missing"].get<int64_t>(), std::max<int64_t>(0, t["published"].get<int64_t>() - (in_log - dup)))
+        << channel;
+    published += t["published"].get<int64_t>();
+    logged += t["logged"].get<int64_t>();
+    missing += t["missing"].get<int64_t>();
+  }
+  EXPECT_EQ(la["published"].get<int64_t>(), published);
+  EXPECT_EQ(la["logged"].get<int64_t>(), logged);
+  EXPECT_EQ(la["missing"].get<int64_t>(), missing);
+  EXPECT_GT(published, static_cast<int64_t>(kMany * kSeconds * 100) / 2) << "the run really flew";
+  // The run says what it is: complete, or "run incomplete" with the count.
+  const bool complete = missing == 0;
+  EXPECT_EQ(la["status"].get<std::string>() == "complete", complete) << la["status"];
+  EXPECT_EQ(r.output.find("run incomplete") != std::string::npos, !complete) << r.output;
+  row_["messages_reported"] = published;
+  row_["messages_logged"] = logged;
+  row_["messages_missing"] = missing;
+  behaviour("the launcher's audit: " + std::to_string(logged) + " of " + std::to_string(published) +
+            " published messages in the log (" + std::to_string(missing) +
+            " missing), equal on every channel to a count of the log itself.");
 }
 
 }  // namespace
