@@ -14,14 +14,14 @@ simulator's SWARM_SENSE_<i>, the formation from SWARM_RUN_INFO and the
 target from SWARM_AFFINE.
 """
 import json
-import math
 
-import lcm
 from mcap.writer import Writer
 
 import swarmmsg
 from swarm import foxglove_schemas as fs
+from swarm import formation_target
 from swarm import types
+from swarm.log_events import events
 
 ROLE_NAMES = {0: "pilot", 1: "virtual", 2: "leader", 3: "follower"}
 ROLE_COLORS = {0: (0.9, 0.1, 0.1, 1.0), 1: (0.1, 0.8, 0.2, 0.35), 2: (1.0, 0.6, 0.0, 1.0), 3: (0.1, 0.3, 0.9, 1.0)}
@@ -45,29 +45,20 @@ class Run:
 
 def read_run(log_path):
     run = Run()
-    try:
-        log = lcm.EventLog(log_path, "r")
-    except (IOError, OSError, ValueError) as e:
-        raise ExportError(f"{log_path}: cannot open the LCM log ({e})")
-    try:
-        for event in log:
-            msg = types.decode(event.data)
-            if isinstance(msg, swarmmsg.run_info_t) and run.info is None:
-                run.info = msg
-            elif isinstance(msg, swarmmsg.sim_tick_t) and msg.running:
-                run.ticks[msg.tick] = msg.utime
-            elif isinstance(msg, swarmmsg.agent_pose_t) and event.channel == f"SWARM_POSE_{msg.agent_id}":
-                run.poses.setdefault(msg.tick, {})[msg.agent_id] = msg
-            elif isinstance(msg, swarmmsg.drone_sense_t):
-                run.q_WB.setdefault(msg.tick, {})[msg.drone_id] = tuple(msg.state.q_WB)
-            elif isinstance(msg, swarmmsg.affine_t):
-                best = run.affine.get(msg.tick)
-                if best is None or _affine_rank(run, msg) < _affine_rank(run, best):
-                    run.affine[msg.tick] = msg
-    except (IOError, OSError, ValueError) as e:
-        raise ExportError(f"{log_path}: not a readable LCM log ({e})")
-    finally:
-        log.close()
+    for event in events(log_path, ExportError):
+        msg = types.decode(event.data)
+        if isinstance(msg, swarmmsg.run_info_t) and run.info is None:
+            run.info = msg
+        elif isinstance(msg, swarmmsg.sim_tick_t) and msg.running:
+            run.ticks[msg.tick] = msg.utime
+        elif isinstance(msg, swarmmsg.agent_pose_t) and event.channel == f"SWARM_POSE_{msg.agent_id}":
+            run.poses.setdefault(msg.tick, {})[msg.agent_id] = msg
+        elif isinstance(msg, swarmmsg.drone_sense_t):
+            run.q_WB.setdefault(msg.tick, {})[msg.drone_id] = tuple(msg.state.q_WB)
+        elif isinstance(msg, swarmmsg.affine_t):
+            best = run.affine.get(msg.tick)
+            if best is None or _affine_rank(run, msg) < _affine_rank(run, best):
+                run.affine[msg.tick] = msg
     if run.info is None:
         raise ExportError(f"{log_path}: no SWARM_RUN_INFO in the log (not a swarm run, or its start is missing)")
     if not run.ticks:
@@ -97,21 +88,11 @@ def _quat(q):
 
 def formation_error(run, tick):
     """(stacked error [m], {follower id: error [m]}) at `tick`, or None without
-    the parameters or a follower's pose of that tick. As swarm-report: the
-    target A r_i + b, horizontal only in a 2D formation."""
-    a, poses = run.affine.get(tick), run.poses.get(tick, {})
+    the parameters or a follower's pose of that tick (formation_target.py)."""
+    a = run.affine.get(tick)
     if a is None:
         return None
-    info, per = run.info, {}
-    dims = 3 if info.dimension == 3 else 2
-    for i, role, r in zip(info.agent_id, info.role, info.nominal):
-        if role != swarmmsg.agent_pose_t.ROLE_FOLLOWER:
-            continue
-        if i not in poses:
-            return None
-        target = [sum(a.A[row][c] * r[c] for c in range(dims)) + a.b[row] for row in range(dims)]
-        per[str(i)] = math.sqrt(sum((poses[i].p_W[d] - target[d]) ** 2 for d in range(dims)))
-    return math.sqrt(sum(e * e for e in per.values())), per
+    return formation_target.formation_error(run.info, a, {i: p.p_W for i, p in run.poses.get(tick, {}).items()})
 
 
 def _scene(run, tick, utime, poses):
