@@ -5,6 +5,7 @@
 # and launchers in build/bin that run that venv's interpreter:
 #   swarm-python  the venv's python with python/ and the generated types importable
 #   swarm-export  python/swarm/export_main.py (a log to MCAP for Foxglove)
+#   swarm-view    python/swarm/view/main.py (the swarm in 3D in the browser, live or from a log)
 if(NOT SWARM_PYTHON)
   return()
 endif()
@@ -28,7 +29,7 @@ add_custom_command(
   VERBATIM)
 
 set(SWARM_VENV_PYTHON ${SWARM_VENV_DIR}/bin/python)
-foreach(launcher swarm-python swarm-export)
+foreach(launcher swarm-python swarm-export swarm-view)
   configure_file(${CMAKE_CURRENT_SOURCE_DIR}/${launcher}.in ${SWARM_BIN_DIR}/${launcher} @ONLY
                  FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 endforeach()
