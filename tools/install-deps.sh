@@ -17,6 +17,7 @@ PACKAGES=(
   rt-tests                                 # cyclictest for timing comparisons
   clang libclang-rt-14-dev                 # libFuzzer targets
   default-jdk-headless liblcm-java libjchart2d-java   # lcm-spy and its type jar
+  chromium                                 # swarm-view's browser test (headless, software WebGL)
 )
 
 missing=()
