@@ -17,6 +17,10 @@
 // <host-prefix>((i-1) mod K) (made beforehand, e.g. tools/netfault/netns.sh lan),
 // --sim-netns puts the simulator in one; the logger stays with the launcher.
 //
+// --view PORT also runs swarm-view on the run's URL (http://127.0.0.1:PORT/),
+// a passive subscriber outside the lockstep barrier, at lower priority; if
+// it exits the run goes on (a warning), and it stops with the run.
+//
 // When the simulator dies the agents are given sim_lost_exit_s (+ margin) to
 // notice, report STATE_SIM_LOST and exit by themselves (recorded as
 // agent_sim_lost in DIR/launch_events.jsonl) before anything left is stopped.
@@ -83,6 +87,7 @@ struct Options {
   int hosts = 0;                 // > 0: agents spread over this many network namespaces
   std::string host_prefix = "host-";
   std::string sim_netns;
+  std::optional<int> view_port;  // --view PORT: swarm-view on the run's URL
 };
 
 /// The network namespace agent `id` runs in ("" = the launcher's).
@@ -256,6 +261,9 @@ int doMain(int argc, char** argv) {
       ->check(CLI::Range(1, 4096));
   app.add_option("--host-prefix", o.host_prefix, "name prefix of the host namespaces under /run/netns");
   app.add_option("--sim-netns", o.sim_netns, "run the simulator in this network namespace (default: the launcher's)");
+  app.add_option("--view", o.view_port,
+                 "also serve the run live in the browser: swarm-view on http://127.0.0.1:PORT/ (stops with the run)")
+      ->check(CLI::Range(1, 65535));
   CLI11_PARSE(app, argc, argv);
   o.recorder_given = recorder_opt->count() > 0;
 
@@ -292,6 +300,11 @@ int doMain(int argc, char** argv) {
   if (!recorder.problem.empty()) {
     std::cerr << "swarm-launch: cannot record the run: " << recorder.problem << "\n";
     return 5;
+  }
+  const std::string view_exe = bin + "/swarm-view";
+  if (o.view_port && !fs::exists(view_exe)) {
+    std::cerr << "swarm-launch: --view: no " << view_exe << " (built with -DSWARM_PYTHON=ON)\n";
+    return 1;
   }
   if (o.out_dir.empty()) o.out_dir = "runs/" + plan.name + "-" + nowStamp();
   fs::remove_all(o.out_dir + "/logs");  // one run's process logs, not appended to the last one's
@@ -383,6 +396,23 @@ int doMain(int argc, char** argv) {
                            "; the first message on each port may be missing from the log");
   }
 
+  if (o.view_port) {
+    // Niceness 5 like the stock logger: it yields the CPU to the simulator
+    // and the agents; whatever it misses it drops, the run never waits for it.
+    // Started after the logger's start-up check, which takes any early exit
+    // for the logger's.
+    try {
+      sup.start(ChildSpec{"view",
+                          {view_exe, "--lcm-url", plan.lcm_url, "--port", std::to_string(*o.view_port), "--scenario",
+                           fs::absolute(o.scenario).string()},
+                          o.out_dir + "/logs/view.log", 15, 5});
+      ev.note("info", "swarm-view on http://127.0.0.1:" + std::to_string(*o.view_port) + "/ (log " + o.out_dir +
+                          "/logs/view.log)");
+    } catch (const std::exception& e) {
+      ev.note("warning", std::string("swarm-view did not start (the run goes on): ") + e.what());
+    }
+  }
+
   // Every process writes what it published per channel when it exits; each
   // start of an agent its own file, so a restart does not overwrite one.
   std::vector<swarm::logio::ExpectedReport> reports;
@@ -461,6 +491,9 @@ int doMain(int argc, char** argv) {
         } else {
           ev.note("info", "simulator finished the run");
         }
+      } else if (e.name == "view") {
+        ev.note("warning", "swarm-view exited (the run goes on): " + e.describe() + ", see " + o.out_dir +
+                               "/logs/view.log");
       } else if (e.name == "logger") {
         ev.note("error", "lcm-logger died: " + e.describe());
         rc = 5;
