@@ -6,6 +6,7 @@ SWARM_SENSE_<i> and SWARM_AFFINE; writes nothing to the bus.
 Exit 0 on SIGINT/SIGTERM, 2 on bad input."""
 import argparse
 import asyncio
+import logging
 import os
 import signal
 import sys
@@ -72,6 +73,9 @@ async def _serve(server, a):
 
 def main(argv=None):
     a = _parse(argv)
+    # A page that goes away during the WebSocket handshake (a reload) is no
+    # error of the view; websockets would log it with a traceback.
+    logging.getLogger("websockets.server").setLevel(logging.CRITICAL)
 
     def warn(msg):
         print(f"swarm-view: {msg}", file=sys.stderr, flush=True)
