@@ -18,6 +18,7 @@ PACKAGES=(
   clang libclang-rt-14-dev                 # libFuzzer targets
   default-jdk-headless liblcm-java libjchart2d-java   # lcm-spy and its type jar
   chromium                                 # swarm-view's browser test (headless, software WebGL)
+  xvfb                                     # tools/swarm-spy's test (lcm-spy on a virtual display)
 )
 
 missing=()
