@@ -1,6 +1,7 @@
 // Log-bucketed histogram of non-negative durations (or any magnitudes) for
 // percentiles over long runs in bounded memory: two significant digits per
-// decade (relative error <= 1%), from 1 to 1e9 units. Pure; no allocation
+// decade (a percentile is at most 1/m above the sample, m = 10..99 its first
+// two digits: 10% at 10.x, 1% at 99.x), from 1 to 1e9 units. Pure; no allocation
 // after construction.
 #pragma once
 
