@@ -17,6 +17,17 @@
 namespace swarm::agent {
 namespace {
 
+// The brain's role and command mode are cast to the LCM constants: tie their
+// values (run_info_t.role, written by the simulator, uses the same ROLE_*).
+template <typename E>
+constexpr int value(E e) { return static_cast<int>(e); }
+using swarmmsg::agent_pose_t;
+static_assert(value(scenario::Role::Pilot) == agent_pose_t::ROLE_PILOT);
+static_assert(value(scenario::Role::Virtual) == agent_pose_t::ROLE_VIRTUAL);
+static_assert(value(scenario::Role::Leader) == agent_pose_t::ROLE_LEADER);
+static_assert(value(scenario::Role::Follower) == agent_pose_t::ROLE_FOLLOWER);
+static_assert(swarmmsg::command_t::MODE_FLY == 1, "autonomy::Outputs::command_mode is 1 when flying (brain.cpp)");
+
 constexpr int64_t kStatusPeriodNs = 100'000'000;  // 10 Hz
 
 int64_t toUtime(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }

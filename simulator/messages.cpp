@@ -3,6 +3,38 @@
 #include <cmath>
 
 namespace swarm::sim {
+namespace {
+
+// The core enums are cast to and from the LCM constants below: tie their values.
+template <typename E>
+constexpr int value(E e) { return static_cast<int>(e); }
+using simulation::CommandMode;
+using simulation::DroneMode;
+using Kind = simulation::FleetEvent::Kind;
+using swarmmsg::command_t;
+using swarmmsg::drone_state_t;
+using swarmmsg::range_scan_t;
+using swarmmsg::sim_event_t;
+static_assert(value(DroneMode::Grounded) == drone_state_t::MODE_GROUNDED);
+static_assert(value(DroneMode::Flying) == drone_state_t::MODE_FLYING);
+static_assert(value(DroneMode::FailsafeHover) == drone_state_t::MODE_FAILSAFE_HOVER);
+static_assert(value(DroneMode::FailsafeLand) == drone_state_t::MODE_FAILSAFE_LAND);
+static_assert(value(DroneMode::Landed) == drone_state_t::MODE_LANDED);
+static_assert(value(CommandMode::Fly) == command_t::MODE_FLY);
+static_assert(value(CommandMode::Land) == command_t::MODE_LAND);
+static_assert(value(CommandMode::Idle) == command_t::MODE_IDLE);
+static_assert(value(Kind::CollisionObstacle) == sim_event_t::KIND_COLLISION_OBSTACLE);
+static_assert(value(Kind::CollisionDrone) == sim_event_t::KIND_COLLISION_DRONE);
+static_assert(value(Kind::FailsafeHover) == sim_event_t::KIND_FAILSAFE_HOVER);
+static_assert(value(Kind::FailsafeLand) == sim_event_t::KIND_FAILSAFE_LAND);
+static_assert(value(Kind::CommandResumed) == sim_event_t::KIND_COMMAND_RESUMED);
+static_assert(world::beam_status::kNoReturn == range_scan_t::STATUS_NO_RETURN);
+static_assert(world::beam_status::kHit == range_scan_t::STATUS_HIT);
+static_assert(world::beam_status::kDropout == range_scan_t::STATUS_DROPOUT);
+// run_info_t.role holds agent_pose_t.ROLE_*: scenario::Role is tied to them
+// in agents/agent_node.cpp, where poses are written.
+
+}  // namespace
 
 int64_t toUtime(double t_s) { return static_cast<int64_t>(std::llround(t_s * 1e6)); }
 
