@@ -7,6 +7,7 @@
 // InProcessSwarm, which fills NeighbourPose::fresh as the agent process does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "autonomy/brain.hpp"
@@ -265,6 +266,91 @@ TEST(BrainNeighbours, InProcessANeighbourGoesStaleAfterNeighbourStaleSeconds) {
   // Its last pose is from tick stop_tick - 1; stale once older than neighbour_stale_s.
   EXPECT_GE(first_degraded, stop_tick - 1 + stale_ticks);
   EXPECT_LE(first_degraded, stop_tick + stale_ticks + 1);
+}
+
+
+TEST(BrainSuccession, APilotThatRestartsWhileASuccessorFliesJoinsAsALeader) {
+  const Paper s;
+  AgentBrain restarted = s.make(1);
+  Inputs in = followerInputs(s, restarted, 500);
+  in.affine.source_id = 2;  // the successor's parameters are on the bus
+  const Outputs o = restarted.step(in);
+  EXPECT_EQ(restarted.actingRole(), Role::Leader) << "it must not split the formation";
+  EXPECT_FALSE(o.has_affine);
+  EXPECT_TRUE(o.has_command);
+  // At a normal start (nobody else flies the formation) it is the pilot.
+  AgentBrain fresh = s.make(1);
+  Inputs start = followerInputs(s, fresh, 0);
+  start.affine.valid = false;
+  EXPECT_TRUE(fresh.step(start).has_affine);
+  EXPECT_EQ(fresh.actingRole(), Role::Pilot);
+}
+
+// --- Failsafe: no own state, no command -------------------------------------
+
+TEST(BrainFailsafe, APhysicalAgentWithoutItsStateSendsNoCommand) {
+  // The simulator's failsafe (hover, then land) takes over a drone whose
+  // agent stops commanding; the brain must not command from a state it lacks.
+  const Paper s;
+  for (int id : {1, kFollower}) {
+    AgentBrain b = s.make(id);
+    Inputs in = followerInputs(s, b, 10);
+    in.own.valid = false;
+    const Outputs blind = b.step(in);
+    EXPECT_FALSE(blind.has_command) << "agent " << id;
+    in = followerInputs(s, b, 11);
+    EXPECT_TRUE(b.step(in).has_command) << "agent " << id << " once its state is back";
+  }
+}
+
+TEST(BrainFailsafe, AVirtualLeaderWithoutParametersHoldsTheLastAndIsDegraded) {
+  const Paper s;
+  AgentBrain b = s.make(3);
+  const Outputs with = b.step(inputsAt(s, 10, 10));
+  Inputs in = inputsAt(s, 11, 10);
+  in.affine.valid = false;
+  const Outputs without = b.step(in);
+  EXPECT_FALSE(with.degraded);
+  EXPECT_TRUE(without.degraded);
+  EXPECT_LT((without.p_W - with.p_W).norm(), 1e-12) << "it stays where the last parameters put it";
+  EXPECT_LT((with.p_W - s.target(3, s.affine(0.0))).norm(), 1e-12);
+}
+
+// --- Closed loop: the pilot killed in flight --------------------------------
+
+TEST(BrainSuccession, InProcessTheSuccessorFliesTheFormationOnWhenThePilotIsKilled) {
+  const scenario::ScenarioSpec spec = loadPaper();
+  InProcessSwarm swarm(spec);
+  const double dt = spec.timing.dt_control_s;
+  const auto stop_tick = static_cast<int64_t>(std::lround(10.0 / dt));  // cruising
+  const auto end_tick = static_cast<int64_t>(std::lround(16.0 / dt));
+  const int successor = spec.roles.successor_ids.front();
+  int64_t took = -1;
+  int collisions = 0;
+  double peak_error_m = 0, worst_error_m = 0, x_at_stop = 0;
+  const auto recover_ticks = static_cast<int64_t>(std::lround(4.0 / dt));
+  for (int64_t k = 0; k < end_tick; ++k) {
+    if (k == stop_tick) {
+      swarm.stopAgent(spec.roles.pilot_id);
+      x_at_stop = swarm.position(kFollower).x();
+    }
+    const SwarmSample s = swarm.step();
+    collisions += s.collisions;
+    if (k < stop_tick) ASSERT_FALSE(swarm.outputs(successor).has_affine) << "tick " << k;
+    if (took < 0 && swarm.outputs(successor).has_affine) took = k;
+    if (took >= 0) peak_error_m = std::max(peak_error_m, s.formation_error_m);
+    if (took >= 0 && k >= took + recover_ticks) worst_error_m = std::max(worst_error_m, s.formation_error_m);
+  }
+  const auto lost_ticks = static_cast<int64_t>(std::lround(spec.timing.pilot_lost_s / dt));
+  EXPECT_GE(took, stop_tick + lost_ticks - 1);
+  EXPECT_LE(took, stop_tick + lost_ticks + 2);
+  EXPECT_EQ(collisions, 0);
+  // The takeover is a transient (the parameters froze while the pilot was
+  // silent, and the successor resumes the route from rest: ~2 m at 2 m/s
+  // cruise), then the formation is held again within 4 s.
+  EXPECT_LT(peak_error_m, 2.5);
+  EXPECT_LT(worst_error_m, 0.4) << "formation error from 4 s after the takeover";
+  EXPECT_GT(swarm.position(kFollower).x() - x_at_stop, 5.0) << "the formation flew on along the route";
 }
 
 }  // namespace
