@@ -1,6 +1,9 @@
 """Ctrl-C on a run with the Python follower: swarm-launch stops, the
-follower exits cleanly on the SIGTERM it gets (publish report written, a
-last status "stopped by signal"), and no process is left behind."""
+follower exits cleanly (publish report written, a last status "done"), and
+no process is left behind. Which of two clean ends it takes depends on
+timing: the simulator, stopped too, announces the end of the run, and the
+follower may see that before the launcher's SIGTERM reaches it ("run ended")
+or after ("stopped by signal 15"); both are checked to be orderly."""
 import os
 import signal
 import subprocess
@@ -33,7 +36,7 @@ check(os.path.exists(report) and load_json(report)["channels"]["SWARM_CMD_4"]["s
       "the follower wrote its publish report on the way out")
 status = read_log(os.path.join(a.out, "swarm.lcmlog"), channels={"SWARM_STATUS_4"})["SWARM_STATUS_4"]
 last = status.iloc[-1]
-check(last["state"] == 4 and "stopped by signal 15" in last["detail"],
+check(last["state"] == 4 and ("stopped by signal 15" in last["detail"] or "run ended" in last["detail"]),
       f"its last status: state {last['state']} (4: done), '{last['detail']}'")
 with open(os.path.join(a.out, "logs", "agent-4.log")) as f:
     log = f.read()
