@@ -22,7 +22,12 @@ Lattice generateLattice(const std::string& generator, int n, double spacing_m, d
   const bool three_d = generator == "lattice3d";
   if (!three_d && generator != "grid2d") throw std::invalid_argument("unknown generator '" + generator + "'");
   const int d = three_d ? 3 : 2;
-  if (n < d + 2) throw std::invalid_argument("a " + generator + " needs at least " + std::to_string(d + 2) + " agents");
+  // 2D: d + 2. 3D: the four leaders span a front column and the column
+  // behind it, and the front column of two 3-row layers holds 6 agents, so
+  // the column behind exists from the 7th on.
+  const int min_agents = three_d ? 7 : d + 2;
+  if (n < min_agents)
+    throw std::invalid_argument("a " + generator + " needs at least " + std::to_string(min_agents) + " agents");
   if (!(spacing_m > 0)) throw std::invalid_argument("spacing must be > 0");
 
   Grid g;

@@ -23,7 +23,7 @@ struct Lattice {
   std::vector<Eigen::Vector3d> start_positions;  // index id-1, on the ground (z = 0)
 };
 
-/// generator: "grid2d" or "lattice3d". N >= d + 2. spacing_m > 0. The start
+/// generator: "grid2d" (N >= 4) or "lattice3d" (N >= 7). spacing_m > 0. The start
 /// is the nominal grid (scaled by 1.3 so drones start apart) with a seeded
 /// horizontal jitter of up to jitter_m. Throws std::invalid_argument.
 /// leader_spacing > 0 adds physical leaders at every leader_spacing-th grid

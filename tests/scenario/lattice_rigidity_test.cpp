@@ -95,13 +95,21 @@ class Lattice3d : public ::testing::TestWithParam<int> {};
 TEST_P(Lattice3d, FormationIsUniversallyRigid) {
   expectRigid(generateLattice("lattice3d", GetParam(), 2.0, 0.5, 1).formation);
 }
-// lattice3d below N = 7 throws "grid too small for its leaders" (the
-// header promises N >= d + 2 = 5): reported, not tested as a promise.
 INSTANTIATE_TEST_SUITE_P(LatticeRigidity, Lattice3d, ::testing::Values(7, 10, 25, 40));
 
 TEST(LatticeRigidity, TooFewAgentsAreRejected) {
   EXPECT_THROW(generateLattice("grid2d", 3, 2.0, 0.5, 1), std::invalid_argument);
   EXPECT_THROW(generateLattice("lattice3d", 4, 2.0, 0.5, 1), std::invalid_argument);
+  // lattice3d needs 7 (its fourth leader sits in the second column), and says so.
+  for (int n : {5, 6}) {
+    try {
+      generateLattice("lattice3d", n, 2.0, 0.5, 1);
+      ADD_FAILURE() << "lattice3d with " << n << " agents was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("at least 7"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(generateLattice("lattice3d", 7, 2.0, 0.5, 1));
   EXPECT_THROW(generateLattice("hexagon", 10, 2.0, 0.5, 1), std::invalid_argument);
 }
 
