@@ -10,6 +10,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "bridge/decode_exact.hpp"
 #include "swarmmsg/affine_t.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
 #include "swarmmsg/agent_status_t.hpp"
@@ -175,11 +176,7 @@ std::vector<uint8_t> encode(const Msg& m) {
 /// Decodes exactly (every byte used, no exception); false otherwise.
 template <class Msg>
 bool decodeExact(const std::vector<uint8_t>& bytes, Msg& m) {
-  try {
-    return m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) == static_cast<int>(bytes.size());
-  } catch (const std::exception&) {
-    return false;
-  }
+  return bridge::decodeExact(bytes.data(), bytes.size(), m);
 }
 
 }  // namespace swarm::inject

@@ -3,21 +3,14 @@
 #include <type_traits>
 
 #include "bridge/channels.hpp"
+#include "bridge/decode_exact.hpp"
 #include "bridge/payload_guard.hpp"
 #include "swarmmsg/signed_envelope_t.hpp"
 
 namespace swarm::logio {
 namespace {
 
-template <class Msg>
-bool decodeExact(const uint8_t* data, size_t size, Msg& out) {
-  try {
-    const int used = out.decode(data, 0, static_cast<int>(size));
-    return used >= 0 && static_cast<size_t>(used) == size;
-  } catch (const std::exception&) {
-    return false;  // a negative count or string length (std::length_error)
-  }
-}
+using bridge::decodeExact;
 
 bool isEnvelope(const uint8_t* data, size_t size) {
   if (size < 8) return false;

@@ -1,7 +1,6 @@
 #include "tick_decode.hpp"
 
-#include <exception>
-
+#include "bridge/decode_exact.hpp"
 #include "bridge/message_checks.hpp"
 #include "bridge/payload_guard.hpp"
 
@@ -16,7 +15,7 @@ namespace {
 template <class Msg>
 std::optional<int64_t> tickOf(const uint8_t* data, size_t size) {
   Msg m;
-  if (m.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size)) return std::nullopt;
+  if (!bridge::decodeExact(data, size, m)) return std::nullopt;
   // The Bus's structural check (a SWARM_TICK's time must match its tick): a
   // garbage message with a valid fingerprint must not move the ledger.
   if (m.tick < 0 || bridge::malformedReason(m, "") != nullptr) return std::nullopt;
@@ -29,11 +28,7 @@ std::optional<int64_t> plainOrSigned(const uint8_t* data, size_t size) {
   // payloadCountsFit first: a garbage payload_size would make the decoder allocate up to 2 GB.
   if (!bridge::payloadCountsFit("", data, size)) return std::nullopt;
   swarmmsg::signed_envelope_t env;
-  try {
-    if (env.decode(data, 0, static_cast<int>(size)) != static_cast<int>(size)) return std::nullopt;
-  } catch (const std::exception&) {
-    return std::nullopt;  // a negative count (std::length_error)
-  }
+  if (!bridge::decodeExact(data, size, env)) return std::nullopt;
   return tickOf<Msg>(env.payload.data(), env.payload.size());
 }
 
