@@ -31,4 +31,4 @@ scenario:
     vehicle: {velocity_gain: 2.5, altitude_gain: 6.0, altitude_damping: 4.0, max_accel_mps2: 4.0}
   disturbance: {max_force_N: 3.0, period_s: 6.0}   # [N], [s]
   sensor: {pattern: ring, beams: 32, max_range_m: 2.0, noise_std_m: 0.01}
-  metrics: {tolerance_m: 0.6, hold_s: 2.0}   # the wind keeps the error near 0.4 m
+  metrics: {tolerance_m: 1.2, hold_s: 2.0}   # below d_max the wind keeps the error near 0.8 m

@@ -240,7 +240,6 @@ struct AgentBrain::Impl {
   }
 
   Eigen::Vector3d avoidTerm(const Inputs& in, const formation::AffineState& aff, Outputs& out) {
-    u_obstacle_last.setZero();
     if (!avoidance || !in.own.valid) return Eigen::Vector3d::Zero();
     nearby_scratch.clear();
     failed_scratch.clear();
@@ -268,7 +267,6 @@ struct AgentBrain::Impl {
     const auto o = avoidance->compute(in.own.state.p_W, in.own.state.v_W, in.hits, nearby_scratch, failed_scratch);
     out.avoiding = o.u_obstacle_W.squaredNorm() > 1e-12 || o.u_collision_W.squaredNorm() > 1e-12;
     out.reconfiguring = o.u_reconfiguration_W.norm() > kReconfigurationActive_mps;
-    u_obstacle_last = o.u_obstacle_W;
     return o.u_total_W;
   }
 
@@ -279,8 +277,9 @@ struct AgentBrain::Impl {
     if (has_ff_prev && dt_s > 0) a = (v_form - ff_prev_v) / dt_s;
     ff_prev_v = v_form;
     has_ff_prev = true;
-    // Smoothed over a few ticks: the neighbours' commands fed forward by
-    // Theorem 3 carry their avoidance terms, and a rate of them is jitter.
+    // Smoothed over a few ticks: the law's velocity moves with the range
+    // readings (avoidance) and the neighbours' one-tick-old inputs, and a
+    // rate of them is jitter.
     ff_smoothed += spec.control.vehicle.feed_forward_smoothing * (formation::clampNorm(a, spec.control.vehicle.max_accel_mps2) - ff_smoothed);
     return ff_smoothed;
   }
@@ -320,20 +319,21 @@ struct AgentBrain::Impl {
     }
     return r.v_W;
   }
-  /// What a follower's neighbours feed forward (Theorem 3's p_dot): its law's
-  /// velocity with the drone-drone terms (eqs. 16-17) and the safety cap
-  /// towards drones, which act between neighbours alike, but nothing of the
-  /// obstacles (eqs. 14-15 and the cap towards obstacle points): those are
-  /// this drone's own, and fed forward they would carry its swerve through
-  /// Omega_ff^-1 to the whole formation (see Outputs::v_cmd_W).
-  Eigen::Vector3d sharedVelocity(const Inputs& in, const Eigen::Vector3d& v_without_obstacles) {
-    const Eigen::Vector3d v = formation::clampNorm(v_without_obstacles, spec.control.follower.max_speed_mps);
-    if (!avoidance || !in.own.valid) return v;
-    return formation::limitApproach(in.own.state.p_W, v, no_obstacles, nearby_scratch, airframe.body_radius_m, dim,
-                                    spec.control.safety)
-        .v_W;
+  /// What a follower's neighbours feed forward (Theorem 3's p_dot): the
+  /// nominal part of its law, u_i without its robust term and without the
+  /// avoidance and safety terms. With u_i = ubar_i - k sat(e_i/phi) and the
+  /// neighbours feeding forward ubar_j, Omega_ff ubar_f = Omega_ff (p*_f' - alpha e_f),
+  /// so each follower's error obeys e_i' = -alpha e_i + d_i - k sat(e_i/phi)
+  /// plus its own avoidance: the paper's Lyapunov argument per drone. Feeding
+  /// forward the whole u_j gives instead
+  ///     e_f' = -alpha e_f + d_f - (Omega_ff^-1 Gamma) k sat(e_f/phi) + ...,
+  /// and for the paper's matrix Omega_ff^-1 Gamma has eigenvalues up to 14.7 and
+  /// a symmetric part that is not positive definite (-0.08): the robust terms,
+  /// avoidance swerves and safety caps of each drone reach all others amplified,
+  /// and under a 3 N wind the formation tore (README, "departs from the paper").
+  Eigen::Vector3d sharedVelocity(const Eigen::Vector3d& v_law, const Eigen::Vector3d& robust) const {
+    return formation::clampNorm(v_law - robust, spec.control.follower.max_speed_mps);
   }
-  const std::vector<Eigen::Vector3d> no_obstacles;
 
   /// The same for an acceleration command: the velocity it reaches within
   /// the velocity loop's time constant must respect the cap.
@@ -541,7 +541,7 @@ struct AgentBrain::Impl {
       c.a_cmd_W = formFeedForward(v_form, in.dt_s);
       c.v_cmd_W = safeVelocity(in, formation::clampNorm(v_form + u_avoid, spec.control.follower.max_speed_mps), out);
       if (capped) c.a_cmd_W.setZero();
-      v_shared = sharedVelocity(in, v_form + u_avoid - u_obstacle_last);
+      v_shared = sharedVelocity(v_form, c.robust_W);
     }
     vehicleCommand(in, c.v_cmd_W, c.a_cmd_W, accel, altitudeOf(r_i), 0.0, out);
     out.p_W = in.own.state.p_W;
@@ -550,7 +550,6 @@ struct AgentBrain::Impl {
     out.a_W = out.a_des_W;
     out.degraded |= !in.affine.valid;
   }
-  Eigen::Vector3d u_obstacle_last = Eigen::Vector3d::Zero();  // eq. 14-15 part of the last avoidTerm()
 
   /// A successor takes the pilot role when the formation's parameters have
   /// been silent for pilot_lost_s times its rank (so successors do not race).

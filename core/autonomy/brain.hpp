@@ -84,10 +84,10 @@ struct Outputs {
   // commanded velocity (what the single-integrator laws call p_dot) and the
   // commanded acceleration.
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero(), v_W = Eigen::Vector3d::Zero(), a_W = Eigen::Vector3d::Zero();
-  // For a follower, its command without anything of the obstacles (eqs. 14-15
-  // and the safety cap towards obstacle points): a neighbour feeds it forward
-  // (Theorem 3), and one drone's swerve must not propagate through
-  // Omega_ff^-1 to the whole formation. The drone-drone terms stay in it.
+  // For a follower, the nominal part of its law (without its robust term and
+  // without the avoidance and safety terms): a neighbour feeds it forward
+  // (Theorem 3), and one drone's own corrections must not propagate through
+  // Omega_ff^-1 Gamma to the whole formation (brain.cpp, sharedVelocity).
   Eigen::Vector3d v_cmd_W = Eigen::Vector3d::Zero();
   bool avoiding = false;
   bool reconfiguring = false;       // the same-wing term (eq. 17) pushed by more than kReconfigurationActive_mps

@@ -10,6 +10,10 @@ namespace swarm::formation {
 struct ControlOutput {
   Eigen::Vector3d v_cmd_W = Eigen::Vector3d::Zero();  // [m/s] velocity set-point
   Eigen::Vector3d a_cmd_W = Eigen::Vector3d::Zero();  // [m/s^2] acceleration (feed-forward or command)
+  // The robust term (-k sat(e/phi)) inside the command, [m/s] for the velocity
+  // laws, [m/s^2] for the acceleration law: it answers this drone's own
+  // disturbance, so neighbours do not feed it forward (see brain.cpp).
+  Eigen::Vector3d robust_W = Eigen::Vector3d::Zero();
 };
 
 /// dt_s is clamped to this range; a non-finite dt counts as the smallest [s].

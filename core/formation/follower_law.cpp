@@ -69,18 +69,22 @@ FollowerController::Output FollowerController::update(const Eigen::Vector3d& p_i
 
   Eigen::Vector3d xi_next = xi_;
   Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  Eigen::Vector3d robust = Eigen::Vector3d::Zero();
   switch (g.law) {
     case FollowerLaw::Theorem1:
-      u = -g.alpha * stress_sum - g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      robust = -g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      u = -g.alpha * stress_sum + robust;
       break;
     case FollowerLaw::Theorem2:
       xi_next = clampNorm(maskToDimension(xi_ + stress_sum * dt, dimension_), g.max_speed_mps / g.beta);
-      u = -g.alpha * stress_sum - g.beta * xi_next - g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      robust = -g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      u = -g.alpha * stress_sum - g.beta * xi_next + robust;
       break;
     case FollowerLaw::Theorem3: {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
       for (const NeighbourState& n : neighbours) sum += n.weight * (g.alpha * (p_i - n.p_W) - n.v_W);
-      u = -sum / gamma_i_ - g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      robust = -g.k_robust * saturatedSign(e_i, g.boundary_layer_m);
+      u = -sum / gamma_i_ + robust;
       break;
     }
     case FollowerLaw::DoubleIntegrator: {
@@ -89,7 +93,8 @@ FollowerController::Output FollowerController::update(const Eigen::Vector3d& p_i
         sum += n.weight * (g.kp * (p_i - n.p_W) + g.kv * (v_i - n.v_W) - n.a_W);
       Eigen::Vector3d sliding = (g.kp / g.kv) * e_i;
       if (extras.v_star_W) sliding += maskToDimension(v_i - *extras.v_star_W, dimension_);
-      u = -sum / gamma_i_ - g.k_robust * saturatedSign(sliding, g.boundary_layer_m);
+      robust = -g.k_robust * saturatedSign(sliding, g.boundary_layer_m);
+      u = -sum / gamma_i_ + robust;
       break;
     }
   }
@@ -105,6 +110,7 @@ FollowerController::Output FollowerController::update(const Eigen::Vector3d& p_i
     has_prev_ = true;
   }
   xi_ = xi_next;
+  out.robust_W = maskToDimension(robust, dimension_);
   return out;
 }
 

@@ -218,6 +218,7 @@ ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   s.name = n.getString("name", std::filesystem::path(path).stem().string());
   s.description = n.getString("description", "");
   s.seed = static_cast<uint64_t>(n.getInt("seed", 1));
+  if (opt.seed) s.seed = *opt.seed;
   s.duration_s = n.getPositive("duration_s", s.duration_s);
   s.lockstep = n.getEnum("mode", {"lockstep", "realtime"}, "lockstep") == "lockstep";
   if (n.has("timing")) loadTiming(n.child("timing"), s.timing);

@@ -145,6 +145,8 @@ struct LoadOptions {
   std::optional<int> agents;          // --agents N (needs a `scale:` section)
   std::optional<std::string> mode;    // "lockstep" | "realtime"
   std::optional<double> duration_s;
+  /// Instead of the scenario's `seed` (start jitter, sensor noise, wind).
+  std::optional<uint64_t> seed;
   std::optional<std::string> lcm_url;
   /// A formation file to use instead of the scenario's (the launcher writes
   /// the resolved formation with its designed stress once, so N processes

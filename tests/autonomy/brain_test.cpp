@@ -346,9 +346,12 @@ TEST(BrainSuccession, InProcessTheSuccessorFliesTheFormationOnWhenThePilotIsKill
   EXPECT_LE(took, stop_tick + lost_ticks + 2);
   EXPECT_EQ(collisions, 0);
   // The takeover is a transient (the parameters froze while the pilot was
-  // silent, and the successor resumes the route from rest: ~2 m at 2 m/s
-  // cruise), then the formation is held again within 4 s.
-  EXPECT_LT(peak_error_m, 2.5);
+  // silent, and the successor resumes the route from rest: the followers
+  // brake from 2 m/s cruise on their own gains, 3.1 m stacked over the four;
+  // ~2 m while the neighbours fed forward each other's robust terms, which
+  // acted as a stiff common-mode gain: README, departure 1), then the
+  // formation is held again within 4 s.
+  EXPECT_LT(peak_error_m, 3.5);
   EXPECT_LT(worst_error_m, 0.4) << "formation error from 4 s after the takeover";
   EXPECT_GT(swarm.position(kFollower).x() - x_at_stop, 5.0) << "the formation flew on along the route";
 }

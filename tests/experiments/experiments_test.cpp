@@ -121,15 +121,15 @@ INSTANTIATE_TEST_SUITE_P(Experiments, Paper, ::testing::ValuesIn(loadExperiments
 
 // The paper's central claim (section 3.2): with one real pilot and virtual
 // leaders the formation stays closer to its shape while avoiding than with
-// real leaders that avoid obstacles themselves. Shown where the drones avoid
-// on their own (the reactive pair, planner off): with the planner the
-// leaders' targets are moved off the block and the two differ little
-// (README, results).
+// real leaders that avoid obstacles themselves: the bound is half
+// the real leaders' peak error. Shown where the drones avoid on their own
+// (the reactive pair, planner off): with the planner the leaders' targets
+// are moved off the block and the two differ little (README, results).
 TEST(Claim, VirtualLeadersKeepTheShapeBetterThanRealOnes) {
   const std::optional<double> virt = peakAvoidingOnceFormed(fly("paper_one_side_reactive"));
   const std::optional<double> real = peakAvoidingOnceFormed(fly("paper_real_leaders_reactive"));
   ASSERT_TRUE(virt && real) << "both runs must meet the obstacle once formed";
-  EXPECT_LT(*virt, *real);
+  EXPECT_GT(*real, 2.0 * *virt) << "virtual " << *virt << " m, real " << *real << " m";
 }
 
 }  // namespace

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   std::string path;
   double every_s = 1.0;
   std::optional<double> duration;
+  std::optional<uint64_t> seed;
   std::optional<int> agents;
   bool positions = false;
   double settle_s = -1;
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   app.add_option("--every", every_s, "print period [s]");
   app.add_option("--duration", duration, "simulated seconds");
   app.add_option("--agents", agents, "number of agents (scale scenarios)");
+  app.add_option("--seed", seed, "instead of the scenario's seed (start jitter, sensor noise, wind)");
   app.add_flag("--positions", positions, "also print every agent's position and target error");
   app.add_option("--settle", settle_s, "also report the mean and max formation error after this time [s]");
   app.add_option("--stop-agent", stop_id, "stop this agent (as a killed process: its drone goes failsafe)");
@@ -31,6 +33,7 @@ int main(int argc, char** argv) {
     swarm::scenario::LoadOptions lo;
     lo.duration_s = duration;
     lo.agents = agents;
+    lo.seed = seed;
     const auto spec = swarm::scenario::loadScenario(path, lo);
     swarm::autonomy::InProcessSwarm swarm(spec);
     const int64_t ticks = static_cast<int64_t>(spec.duration_s / spec.timing.dt_control_s);
