@@ -5,49 +5,35 @@
 #include <iostream>
 
 #include "bridge/channels.hpp"
+#include "bridge/conversions.hpp"
 #include "dynamics/airframe.hpp"
-#include "messages.hpp"
 #include "swarmmsg/run_info_t.hpp"
 #include "swarmmsg/sim_status_t.hpp"
 #include "swarmmsg/sim_tick_t.hpp"
 #include "world/world_spec.hpp"
 
 namespace swarm::sim {
+using bridge::fromCommandMsg;
+using bridge::toEventMsg;
+using bridge::toRunInfo;
+using bridge::toSenseMsg;
+using bridge::toUtime;
 namespace {
 constexpr int64_t kHeartbeatNs = 50'000'000;  // agents call the simulator lost after 100 ms of silence
 }
 
-SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt) : spec_(spec), opt_(opt) {
+SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt)
+    : SimNode(spec, opt, nullptr) {}
+
+SimNode::SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt, std::unique_ptr<simulation::SimCore> core)
+    : spec_(spec), opt_(opt), core_(std::move(core)) {
   // Scheduling and affinity are per thread on Linux and threads inherit them
   // when created: apply them before the bus starts LCM's reader thread, so
   // that the thread which receives every command runs with the same policy.
   realtime_ = bridge::applyRealtime(opt_.realtime);
-  airframe_ = dynamics::loadAirframeFile(spec_.airframe_path);
-  const world::WorldSpec wspec = world::loadWorldFile(spec_.world_path);
-  world_ = std::make_shared<world::World>(world::World::build(wspec));
+  if (!core_) core_ = std::make_unique<simulation::SimCore>(spec_);
   world_path_ = chooseWorldPath();
-
-  std::vector<std::pair<int, Eigen::Vector3d>> starts;
-  for (int id : spec_.physicalIds()) starts.emplace_back(id, spec_.start_positions[static_cast<size_t>(id - 1)]);
-  simulation::FleetConfig fc;
-  fc.dt_control_s = spec_.timing.dt_control_s;
-  fc.command_timeout_s = spec_.timing.command_timeout_s;
-  fc.failsafe_land_after_s = spec_.timing.failsafe_land_after_s;
-  fc.detect_range_m = spec_.sensor.max_range_m;
-  fc.disturbance.max_force_N = spec_.disturbance.max_force_N;
-  fc.disturbance.period_s = spec_.disturbance.period_s;
-  fc.disturbance.horizontal_only = spec_.formation.dimension == 2;
-  fc.planar = spec_.formation.dimension == 2;
-  fc.seed = spec_.seed;
-  fleet_ = std::make_unique<simulation::Fleet>(fc, airframe_, starts, world_, spec_.sensor);
-  latency_ = std::make_unique<CommandLatency>(fleet_->size());
-
-  for (int id : spec_.allIds()) {
-    AgentTrack t;
-    t.id = id;
-    t.physical = spec_.isPhysical(id);
-    agents_[id] = t;
-  }
+  latency_ = std::make_unique<CommandLatency>(core_->fleet().size());
 
   bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url, bridge::ReceivePath::kDirect);
   if (!spec_.security.auth_key_file.empty()) {
@@ -99,63 +85,43 @@ std::string SimNode::chooseWorldPath() {
   if (opt_.out_dir.empty()) return "";
   std::filesystem::create_directories(opt_.out_dir);
   const std::string path = std::filesystem::absolute(opt_.out_dir + "/world.bt").string();
-  world_->saveBt(path);
+  core_->world().saveBt(path);
   return path;
 }
 
 void SimNode::onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx) {
   const auto id = bridge::channelId(rx.channel);
   if (!id || *id != m.drone_id) {
-    ++commands_rejected_;
+    core_->rejectCommand();
     if (opt_.verbose) std::cerr << "swarm-sim: command on " << rx.channel << " claims id " << m.drone_id << "\n";
     return;
   }
-  auto it = agents_.find(*id);
-  const simulation::CommandCheck c = fleet_->submit(*id, fromCommandMsg(m), now_tick_, now_s_);
-  // Sequence numbers of accepted commands and of those refused for being
-  // older than one already applied (late or repeated): a command overtaken by
-  // a later one is late, not lost. (A forged jump is another sender: the
-  // tracker does not count it lost.)
-  const bool older = it != agents_.end() && m.tick <= it->second.cmd_tick;
-  if (it != agents_.end() && (c.accepted || older)) it->second.cmd_seqs.observe(m.seq, m.tick);
-  if (!c.accepted) {
-    ++commands_rejected_;
-    if (opt_.verbose) std::cerr << "swarm-sim: rejected command for drone " << *id << ": " << c.reason << "\n";
+  const simulation::SimCore::Submitted r = core_->submit(*id, fromCommandMsg(m));
+  if (!r.check.accepted) {
+    if (opt_.verbose) std::cerr << "swarm-sim: rejected command for drone " << *id << ": " << r.check.reason << "\n";
     return;
   }
-  ++commands_applied_;
-  latency_->answered(fleet_->indexOf(*id), m.tick, rx.recv_utime);
-  if (it == agents_.end()) return;
-  AgentTrack& a = it->second;
-  answered(a, m.tick);
+  latency_->answered(core_->fleet().indexOf(*id), m.tick, rx.recv_utime);
+  if (r.rejoined) publishRejoined(*id);
 }
 
 bool SimNode::onVirtualPose(const swarmmsg::agent_pose_t& m, const bridge::RxInfo& rx) {
   // The same acceptance as an agent's for its neighbours' poses (agent_node.cpp).
-  auto it = agents_.find(m.agent_id);
-  if (bridge::channelId(rx.channel) != m.agent_id || it == agents_.end() || it->second.physical) return false;
+  if (bridge::channelId(rx.channel) != m.agent_id) return false;
   auto finite = [](const double (&v)[3]) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); };
   if (!finite(m.p_W) || !finite(m.v_W) || !finite(m.v_cmd_W) || !finite(m.a_W)) return false;
-  AgentTrack& a = it->second;
-  if (a.pose_seq >= 0 && (m.tick < a.pose_tick || (m.tick == a.pose_tick && m.seq <= a.pose_seq)))
-    return false;  // stale, duplicated or replayed
-  a.pose_tick = m.tick;
-  a.pose_seq = m.seq;
-  answered(a, m.tick);
+  bool rejoined = false;
+  if (!core_->virtualPose(m.agent_id, m.tick, m.seq, &rejoined)) return false;
+  if (rejoined) publishRejoined(m.agent_id);
   return true;
 }
 
-void SimNode::answered(AgentTrack& a, int64_t tick) {
-  a.cmd_tick = std::max(a.cmd_tick, tick);
-  a.misses = 0;
-  if (!a.live) {
-    a.live = true;
-    simulation::FleetEvent e{simulation::FleetEvent::Kind::CommandResumed, a.id};
-    e.detail = "agent rejoined the lockstep barrier";
-    swarmmsg::sim_event_t ev = toEventMsg(e, now_tick_, now_s_);
-    ev.kind = swarmmsg::sim_event_t::KIND_AGENT_REJOINED;
-    bus_->publish(bridge::kEventChannel, ev);
-  }
+void SimNode::publishRejoined(int id) {
+  simulation::FleetEvent e{simulation::FleetEvent::Kind::CommandResumed, id};
+  e.detail = "agent rejoined the lockstep barrier";
+  swarmmsg::sim_event_t ev = toEventMsg(e, core_->tick(), core_->t_s());
+  ev.kind = swarmmsg::sim_event_t::KIND_AGENT_REJOINED;
+  bus_->publish(bridge::kEventChannel, ev);
 }
 
 void SimNode::onRecorderAck(const swarmmsg::recorder_ack_t& m) {
@@ -173,7 +139,7 @@ void SimNode::onRecorderAck(const swarmmsg::recorder_ack_t& m) {
 bool SimNode::recorderHolds(int64_t k) const {
   if (!recorder_ || !recorder_->live) return true;
   if (recorder_->sim_tick < k) return false;
-  for (const auto& [id, a] : agents_) {
+  for (const auto& [id, a] : core_->agents()) {
     if (a.cmd_tick < k) continue;  // not answered here either (timed out or lost)
     const auto it = recorder_->answered.find(id);
     if (it == recorder_->answered.end() || it->second < k) return false;
@@ -182,16 +148,8 @@ bool SimNode::recorderHolds(int64_t k) const {
 }
 
 void SimNode::onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo&) {
-  auto it = agents_.find(m.agent_id);
-  if (it == agents_.end()) return;
   if (m.state == swarmmsg::agent_status_t::STATE_READY || m.state == swarmmsg::agent_status_t::STATE_RUNNING)
-    it->second.ready = true;
-}
-
-SequenceCounts SimNode::commandCounts() const {
-  SequenceCounts total;
-  for (const auto& [id, a] : agents_) total += a.cmd_seqs.counts();
-  return total;
+    core_->markReady(m.agent_id);
 }
 
 void SimNode::publishSimStatus(int64_t k, double t_s) {
@@ -199,16 +157,16 @@ void SimNode::publishSimStatus(int64_t k, double t_s) {
   s.utime = toUtime(t_s);
   s.wall_utime = bridge::wallNowUs();
   s.tick = k;
-  s.physical_drones = fleet_->size();
-  s.drones_in_failsafe = fleet_->dronesInFailsafe();
+  s.physical_drones = core_->fleet().size();
+  s.drones_in_failsafe = core_->fleet().dronesInFailsafe();
   const double wall_s = (bridge::monoNowNs() - start_wall_ns_) * 1e-9;
   s.realtime_factor = wall_s > 0 ? static_cast<float>(t_s / wall_s) : 0.f;
   s.tick_cost_mean_us = static_cast<float>(tick_cost_us_.mean());
   s.tick_cost_max_us = static_cast<float>(tick_cost_us_.max());
-  s.commands_applied = commands_applied_;
-  s.commands_rejected = commands_rejected_;
-  s.barrier_timeouts = barrier_timeouts_;
-  const SequenceCounts cmds = commandCounts();
+  s.commands_applied = core_->commandsApplied();
+  s.commands_rejected = core_->commandsRejected();
+  s.barrier_timeouts = core_->barrierTimeouts();
+  const SequenceCounts cmds = core_->commandCounts();
   s.commands_lost = cmds.lost;
   s.commands_late = cmds.late;
   s.commands_duplicate = cmds.duplicate;
@@ -235,7 +193,7 @@ void SimNode::heartbeatIfQuiet(int64_t k, double t_s) {
 }
 
 bool SimNode::waitForAgents() {
-  const swarmmsg::run_info_t info = toRunInfo(spec_, world_path_, airframe_.body_radius_m);
+  const swarmmsg::run_info_t info = toRunInfo(spec_, world_path_, core_->airframe().body_radius_m);
   const int64_t deadline = bridge::monoNowNs() + static_cast<int64_t>(spec_.timing.start_timeout_s * 1e9);
   int64_t next_info = 0;
   while (bridge::monoNowNs() < deadline && !bridge::stopRequested()) {
@@ -245,38 +203,26 @@ bool SimNode::waitForAgents() {
     }
     publishSimStatus(0, 0);
     bus_->handleUntil(bridge::monoNowNs() + kHeartbeatNs, [] { return bridge::stopRequested(); });
-    bool all = !recorder_ || recorder_->heard;
-    for (const auto& kv : agents_) all &= kv.second.ready;
-    if (all) return true;
+    if ((!recorder_ || recorder_->heard) && core_->allReady()) return true;
   }
   if (recorder_ && !recorder_->heard) {
     std::cerr << "swarm-sim: the recorder did not answer within " << spec_.timing.start_timeout_s
               << " s; starting without waiting for it (the log may fall behind)\n";
     recorder_->live = false;
   }
-  for (auto& kv : agents_)
-    if (!kv.second.ready) {
-      std::cerr << "swarm-sim: agent " << kv.first << " not ready after " << spec_.timing.start_timeout_s
-                << " s; starting without it\n";
-      kv.second.live = false;
-    }
+  for (int id : core_->dropUnready())
+    std::cerr << "swarm-sim: agent " << id << " not ready after " << spec_.timing.start_timeout_s
+              << " s; starting without it\n";
   return !bridge::stopRequested();
 }
 
 void SimNode::publishTick(int64_t k, double t_s, bool running) {
   // The end-of-run tick carries no data, so no agent computes a step for it:
   // every agent's last step is the same in every run.
-  for (int i = 0; running && i < fleet_->size(); ++i) {
-    const simulation::DroneView v = fleet_->view(i);
-    sense_msg_.utime = toUtime(t_s);
-    sense_msg_.tick = k;
-    sense_msg_.drone_id = v.id;
-    sense_msg_.state = toStateMsg(v, k, t_s);
-    fleet_->sense(i, beams_);
-    fleet_->nearby(i, nearby_);
-    toRangeMsg(v.id, k, t_s, v.state.p_W, fleet_->sensorSpec(), beams_, nearby_, fleet_->sensorSpec().max_range_m,
-               sense_msg_.scan);
-    bus_->publish(bridge::senseChannel(v.id), sense_msg_);
+  for (int i = 0; running && i < core_->fleet().size(); ++i) {
+    core_->sense(i, sense_);
+    toSenseMsg(sense_, sense_msg_);
+    bus_->publish(bridge::senseChannel(sense_.drone_id), sense_msg_);
     latency_->published(i, k, bridge::wallNowUs());
   }
   swarmmsg::sim_tick_t tick{};
@@ -291,13 +237,7 @@ void SimNode::publishTick(int64_t k, double t_s, bool running) {
 }
 
 void SimNode::lockstepBarrier(int64_t k, double t_s) {
-  auto agents_in = [&]() {
-    for (const auto& kv : agents_) {
-      const AgentTrack& a = kv.second;
-      if (a.live && a.cmd_tick < k) return false;
-    }
-    return true;
-  };
+  auto agents_in = [&]() { return core_->agentsIn(k); };
   auto all_in = [&]() { return agents_in() && recorderHolds(k); };
   const int64_t deadline = bridge::monoNowNs() + static_cast<int64_t>(spec_.timing.lockstep_timeout_s * 1e9);
   while (!all_in() && !bridge::stopRequested()) {
@@ -316,23 +256,17 @@ void SimNode::lockstepBarrier(int64_t k, double t_s) {
     }
     return;
   }
-  for (auto& kv : agents_) {
-    AgentTrack& a = kv.second;
-    if (!a.live || a.cmd_tick >= k) continue;
-    ++barrier_timeouts_;
-    if (++a.misses >= spec_.timing.lockstep_dead_after) {
-      a.live = false;
-      swarmmsg::sim_event_t ev{};
-      ev.utime = toUtime(t_s);
-      ev.tick = k;
-      ev.kind = swarmmsg::sim_event_t::KIND_AGENT_LOST;
-      ev.drone_id = a.id;
-      ev.value = a.misses * spec_.timing.lockstep_timeout_s;
-      ev.detail = std::string(a.physical ? "no command" : "no pose") + " for " + std::to_string(a.misses) +
-                  " ticks: no longer waiting for it";
-      bus_->publish(bridge::kEventChannel, ev);
-      std::cerr << "swarm-sim: agent " << a.id << " lost (" << ev.detail << ")\n";
-    }
+  for (const simulation::SimCore::LostAgent& a : core_->barrierTimedOut(k)) {
+    swarmmsg::sim_event_t ev{};
+    ev.utime = toUtime(t_s);
+    ev.tick = k;
+    ev.kind = swarmmsg::sim_event_t::KIND_AGENT_LOST;
+    ev.drone_id = a.id;
+    ev.value = a.misses * spec_.timing.lockstep_timeout_s;
+    ev.detail = std::string(a.physical ? "no command" : "no pose") + " for " + std::to_string(a.misses) +
+                " ticks: no longer waiting for it";
+    bus_->publish(bridge::kEventChannel, ev);
+    std::cerr << "swarm-sim: agent " << a.id << " lost (" << ev.detail << ")\n";
   }
 }
 
@@ -360,23 +294,23 @@ void SimNode::publishEvents(int64_t k, double t_s) {
 }
 
 int SimNode::run() {
-  std::cerr << "swarm-sim: " << spec_.name << ", " << fleet_->size() << " physical drones, "
+  std::cerr << "swarm-sim: " << spec_.name << ", " << core_->fleet().size() << " physical drones, "
             << (spec_.lockstep ? "lockstep" : "realtime") << ", " << spec_.duration_s << " s, " << realtime_ << "\n";
   if (!waitForAgents()) return 130;
 
   const double dt_c = spec_.timing.dt_control_s, dt_p = spec_.timing.dt_physics_s;
-  const int substeps = std::max(1, static_cast<int>(std::lround(dt_c / dt_p)));
-  const int64_t ticks = static_cast<int64_t>(std::llround(spec_.duration_s / dt_c));
+  const int substeps = core_->substeps();
+  const int64_t ticks = core_->ticks();
   const int64_t status_every = std::max<int64_t>(1, std::llround(1.0 / dt_c));
   const int64_t info_every = std::max<int64_t>(1, std::llround(5.0 / dt_c));
-  const swarmmsg::run_info_t info = toRunInfo(spec_, world_path_, airframe_.body_radius_m);
+  const swarmmsg::run_info_t info = toRunInfo(spec_, world_path_, core_->airframe().body_radius_m);
   start_wall_ns_ = bridge::monoNowNs();
   const int64_t dt_p_ns = static_cast<int64_t>(std::llround(dt_p * 1e9));
   const int64_t dt_c_ns = substeps * dt_p_ns;
 
   for (int64_t k = 0; k < ticks && !bridge::stopRequested(); ++k) {
-    now_tick_ = k;
-    now_s_ = k * dt_c;
+    core_->beginTick(k);
+    const double now_s = core_->t_s();
     if (k % info_every == 0) bus_->publish(bridge::kRunInfoChannel, info);
     const int64_t cost_start = bridge::monoNowNs();
     if (!spec_.lockstep) {
@@ -384,11 +318,11 @@ int SimNode::run() {
       tick_late_us_.add(late_ns > 0 ? late_ns * 1e-3 : 0.0);
       if (late_ns >= dt_c_ns) ++ticks_overrun_;
     }
-    publishTick(k, now_s_, true);
+    publishTick(k, now_s, true);
     double cost_us = (bridge::monoNowNs() - cost_start) * 1e-3;
-    if (k % status_every == 0) publishSimStatus(k, now_s_);
+    if (k % status_every == 0) publishSimStatus(k, now_s);
 
-    if (spec_.lockstep) lockstepBarrier(k, now_s_);
+    if (spec_.lockstep) lockstepBarrier(k, now_s);
     for (int s = 0; s < substeps; ++s) {
       if (!spec_.lockstep) {
         // Real time: each physics step on its own wall deadline. Sleeping to
@@ -400,24 +334,24 @@ int SimNode::run() {
         bus_->drain();
       }
       const int64_t c0 = bridge::monoNowNs();
-      fleet_->step(now_s_ + s * dt_p, dt_p, events_);
+      core_->physicsStep(s, events_);
       cost_us += (bridge::monoNowNs() - c0) * 1e-3;
     }
     const int64_t c1 = bridge::monoNowNs();
-    fleet_->endTick(now_s_ + dt_c, events_);
+    core_->endTick(events_);
     cost_us += (bridge::monoNowNs() - c1) * 1e-3;
     tick_cost_us_.add(cost_us);
-    publishEvents(k, now_s_ + dt_c);
+    publishEvents(k, now_s + dt_c);
   }
   const bool interrupted = bridge::stopRequested();
   // The last tick tells every agent that the run is over.
-  now_tick_ = ticks;
-  now_s_ = ticks * dt_c;
-  publishRunEnd(ticks, now_s_, interrupted);
+  core_->beginTick(ticks);
+  const double end_s = core_->t_s();
+  publishRunEnd(ticks, end_s, interrupted);
   const double wall_s = (bridge::monoNowNs() - start_wall_ns_) * 1e-9;
-  std::cerr << "swarm-sim: done: " << now_s_ << " s simulated in " << wall_s << " s wall (x" << (now_s_ / wall_s)
-            << "), commands applied " << commands_applied_ << ", rejected " << commands_rejected_ << ", lost "
-            << commandCounts().lost << ", barrier timeouts " << barrier_timeouts_
+  std::cerr << "swarm-sim: done: " << end_s << " s simulated in " << wall_s << " s wall (x" << (end_s / wall_s)
+            << "), commands applied " << core_->commandsApplied() << ", rejected " << core_->commandsRejected()
+            << ", lost " << core_->commandCounts().lost << ", barrier timeouts " << core_->barrierTimeouts()
             << (recorder_ ? ", recorder timeouts " + std::to_string(recorder_timeouts_) : std::string()) << ", tick cost mean "
             << tick_cost_us_.mean() << " us, max " << tick_cost_us_.max() << " us\n";
   return interrupted ? 130 : 0;

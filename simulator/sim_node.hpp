@@ -26,9 +26,8 @@
 #include "bridge/runtime.hpp"
 #include "command_latency.hpp"
 #include "common/histogram.hpp"
-#include "common/sequence_tracker.hpp"
 #include "scenario/scenario.hpp"
-#include "simulation/fleet.hpp"
+#include "simulation/sim_core.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
 #include "swarmmsg/agent_status_t.hpp"
 #include "swarmmsg/command_t.hpp"
@@ -47,24 +46,18 @@ struct SimOptions {
 class SimNode {
  public:
   SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt);
+  /// The same around a simulator core built elsewhere (a test's fleet, starts or world).
+  SimNode(const scenario::ScenarioSpec& spec, const SimOptions& opt, std::unique_ptr<simulation::SimCore> core);
   /// Runs the whole scenario. Returns the process exit code (0: completed,
   /// 130: stopped by a signal).
   int run();
   /// The process's bus (its per-channel publish counts for the exit report).
   const bridge::Bus& bus() const { return *bus_; }
+  bridge::Bus& bus() { return *bus_; }
+  /// The simulator's tick (fleet, barrier bookkeeping, counters).
+  simulation::SimCore& core() { return *core_; }
 
  private:
-  struct AgentTrack {
-    int id = 0;
-    bool physical = false;
-    bool ready = false;
-    bool live = true;                // lockstep: the barrier waits for it
-    int misses = 0;                  // consecutive barrier timeouts
-    int64_t cmd_tick = -1;           // newest tick answered: an accepted command (physical) or a pose (virtual)
-    SequenceTracker cmd_seqs;        // lost, late and duplicate commands of this agent
-    int64_t pose_tick = -1, pose_seq = -1;  // virtual agents: newest pose accepted
-  };
-
   // What the recorder's log holds (recorder_ack_t), when it is in the barrier.
   struct RecorderTrack {
     bool heard = false;
@@ -75,10 +68,10 @@ class SimNode {
   };
 
   void onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx);
+  void publishRejoined(int id);
   void onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo& rx);
   /// A virtual agent's pose (lockstep barrier); false when refused (other id, non-finite, stale or replayed).
   bool onVirtualPose(const swarmmsg::agent_pose_t& m, const bridge::RxInfo& rx);
-  void answered(AgentTrack& a, int64_t tick);
   void onRecorderAck(const swarmmsg::recorder_ack_t& m);
   /// The log holds tick k and every answer to it that this node holds.
   bool recorderHolds(int64_t k) const;
@@ -91,23 +84,16 @@ class SimNode {
   void heartbeatIfQuiet(int64_t k, double t_s);
   std::string chooseWorldPath();
 
-  scenario::ScenarioSpec spec_;
+  const scenario::ScenarioSpec spec_;
   SimOptions opt_;
   std::string realtime_;             // what applyRealtime put in effect
+  std::unique_ptr<simulation::SimCore> core_;
   std::unique_ptr<bridge::Bus> bus_;
-  std::unique_ptr<simulation::Fleet> fleet_;
-  std::shared_ptr<world::World> world_;
   std::string world_path_;
-  dynamics::Airframe airframe_;
-  std::map<int, AgentTrack> agents_;
   std::optional<RecorderTrack> recorder_;  // set with --recorder-barrier in lockstep
-  /// Lost, late and duplicate commands over all agents (SequenceTracker's rule).
-  SequenceCounts commandCounts() const;
   std::vector<simulation::FleetEvent> events_;
-  int64_t now_tick_ = 0;
-  double now_s_ = 0;
   // counters
-  int64_t commands_applied_ = 0, commands_rejected_ = 0, barrier_timeouts_ = 0, recorder_timeouts_ = 0;
+  int64_t recorder_timeouts_ = 0;
   Histogram tick_cost_us_;
   Histogram tick_late_us_;           // real time: start of each tick's publication after its deadline
   int64_t ticks_overrun_ = 0;
@@ -115,8 +101,7 @@ class SimNode {
   int64_t start_wall_ns_ = 0;
   int64_t last_publish_wall_ns_ = 0;
   // scratch buffers reused every tick
-  std::vector<world::BeamReading> beams_;
-  std::vector<simulation::NearbyDrone> nearby_;
+  simulation::DroneSense sense_;
   swarmmsg::drone_sense_t sense_msg_;
 };
 

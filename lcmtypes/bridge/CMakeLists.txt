@@ -12,3 +12,10 @@ add_library(swarm_bridge bus.cpp auth.cpp runtime.cpp payload_guard.cpp message_
 target_include_directories(swarm_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(swarm_bridge PUBLIC swarm_wire swarm_lcmtypes PkgConfig::LCM PkgConfig::SODIUM Threads::Threads
                       PRIVATE nlohmann_json::nlohmann_json)
+
+# Conversions between the core's types and the LCM messages, both ways (the
+# simulator's and the agent's), with the static_asserts that tie the core's
+# enums to the LCM constants.
+add_library(swarm_conversions conversions.cpp)
+target_include_directories(swarm_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(swarm_conversions PUBLIC swarm_lcmtypes swarm_autonomy swarm_simulation swarm_scenario)

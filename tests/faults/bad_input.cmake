@@ -10,11 +10,10 @@ target_link_libraries(swarm_badinput PUBLIC swarm_systest swarm_logio swarm_scen
 
 # No network: the bridge's checks and counters, swarm-inject's messages, and
 # the signing of commands, over LCM's in-process memq:// provider.
-# Commands go on through the simulator's own conversion (simulator/messages.cpp).
+# Commands go on through the simulator's own conversion (lcmtypes/bridge/conversions.cpp).
 swarm_add_gtest(NAME bad_input_checks_test
-                SOURCES ${SWARM_BAD_INPUT_DIR}/bad_input_checks_test.cpp ${SWARM_BAD_INPUT_DIR}/../../simulator/messages.cpp
-                LIBS swarm_inject swarm_bridge swarm_simulation swarm_scenario LABELS "unit;faults")
-target_include_directories(bad_input_checks_test PRIVATE ${SWARM_BAD_INPUT_DIR}/../../simulator)
+                SOURCES ${SWARM_BAD_INPUT_DIR}/bad_input_checks_test.cpp
+                LIBS swarm_inject swarm_bridge swarm_conversions swarm_simulation swarm_scenario LABELS "unit;faults")
 target_compile_definitions(bad_input_checks_test PRIVATE
   SWARM_AIRFRAME="${SWARM_BAD_INPUT_DIR}/../../config/airframes/iris.yaml")
 

@@ -15,7 +15,7 @@
 #include "bridge/runtime.hpp"
 #include "dynamics/airframe.hpp"
 #include "message_fields.hpp"
-#include "messages.hpp"
+#include "bridge/conversions.hpp"
 #include "simulation/fleet.hpp"
 
 namespace swarm::inject {
@@ -67,7 +67,7 @@ int subscribeLikeTheSwarm(bridge::Bus& bus, const std::string& channel, simulati
       ++*handled;
       if constexpr (std::is_same_v<Msg, swarmmsg::command_t>) {
         if (bridge::channelId(rx.channel) != m.drone_id) return false;
-        return fleet.submit(m.drone_id, sim::fromCommandMsg(m), now_tick, now_tick * 0.01).accepted;
+        return fleet.submit(m.drone_id, bridge::fromCommandMsg(m), now_tick, now_tick * 0.01).accepted;
       } else if constexpr (std::is_same_v<Msg, swarmmsg::affine_t>) {
         return m.source_id == 1 || m.source_id == 2;
       }
@@ -114,7 +114,7 @@ TEST(BadInputChecks, EveryClassOnEveryChannelIsRefusedAndCounted) {
     if (bridge::channelKind(ch) == "CMD") {  // the fleet has the newest command, so a replay is old
       swarmmsg::command_t cmd;
       ASSERT_TRUE(decodeExact(fresh.payload, cmd));
-      ASSERT_TRUE(fleet.submit(cmd.drone_id, sim::fromCommandMsg(cmd), now, now * 0.01).accepted) << ch;
+      ASSERT_TRUE(fleet.submit(cmd.drone_id, bridge::fromCommandMsg(cmd), now, now * 0.01).accepted) << ch;
     }
     int64_t sent = 0;
     for (BadClass c : defaultBadClasses()) {

@@ -1,8 +1,9 @@
 // fuzz_agent: messages on every channel an agent hears, through the real
 // swarm-agent node (agents/agent_node.cpp) over memq://: its Bus (decode,
-// structural checks) and its handlers' checks of sense, tick, simulator
-// status, affine and neighbour-pose messages; then one control step with
-// whatever it accepted (gatherInputs, the brain, publishOutputs).
+// structural checks), the bridge's conversions and the agent loop's checks
+// of sense, tick, simulator status, affine and neighbour-pose messages; then
+// one control step with whatever it accepted (AgentLoop::step, the brain,
+// AgentNode::publish).
 //
 // Input: [agent: pilot 1, virtual leader 2 or follower 4], then records
 // [channel][how (message_maker.hpp)][...] up to 48 of them.
@@ -13,7 +14,7 @@
 
 #include "fuzz_support.hpp"
 #include "message_maker.hpp"
-#include "node_access.hpp"
+#include "agent_node.hpp"
 
 namespace {
 
@@ -38,16 +39,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const int ids[] = {1, 2, 4};
   const int id = ids[in.u8() % 3];
   swarm::agent::AgentNode node(spec(), id, swarm::agent::AgentOptions{});
-  b::Bus& bus = *node.bus_;
+  b::Bus& bus = node.bus();
+  swarm::autonomy::AgentLoop& loop = node.loop();
 
   std::vector<std::string> heard = {b::kTickChannel, b::kSimStatusChannel, b::kAffineChannel};
-  if (node.brain_->physical()) heard.push_back(b::senseChannel(id));
-  for (int j : node.brain_->neighbourIds()) heard.push_back(b::poseChannel(j));
+  if (loop.physical()) heard.push_back(b::senseChannel(id));
+  for (int j : loop.brain().neighbourIds()) heard.push_back(b::poseChannel(j));
 
   int64_t published = 0;
   for (int r = 0; r < 48 && !in.empty(); ++r) {
     const std::string& ch = heard[in.pick(heard.size())];
-    const int64_t base = std::max<int64_t>(0, node.newestSimTick());
+    const int64_t base = std::max<int64_t>(0, loop.newestSimTick());
     const std::vector<uint8_t> msg = swarm::fuzz::makeMessage(in, ch, base);
     SWARM_FUZZ_CHECK(bus.lcm().publish(ch, msg.data(), static_cast<unsigned>(msg.size())) == 0, "publish");
     ++published;
@@ -57,10 +59,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   SWARM_FUZZ_CHECK(c.received + c.rejectedTotal() == published, "a message was not counted exactly once");
 
   // One control step with what was accepted, as run() does.
-  const int64_t k = node.newestSimTick();
+  const int64_t k = loop.newestSimTick();
   if (k < 0 || k > (int64_t{1} << 40)) return 0;  // nothing to act on (or a tick no simulator reaches)
   const double dt = spec().timing.dt_control_s;
-  const swarm::autonomy::Outputs out = node.brain_->step(node.gatherInputs(k, k * dt, dt));
+  const swarm::autonomy::StepMessages sent = loop.step(k, k * dt, true);
+  const swarm::autonomy::Outputs& out = sent.out;
   SWARM_FUZZ_CHECK(finite3(out.p_W) && finite3(out.v_W) && finite3(out.v_cmd_W) && finite3(out.a_W),
                    "the agent would publish a non-finite pose");
   if (out.has_command) {
@@ -71,7 +74,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   if (out.has_affine)
     SWARM_FUZZ_CHECK(out.affine.A.allFinite() && out.affine.b.allFinite(), "non-finite affine parameters");
-  node.publishOutputs(out, k, k * dt);
+  node.publish(sent);
   bus.drain();
   return 0;
 }

@@ -14,53 +14,43 @@
 
 #include "fuzz_support.hpp"
 #include "message_maker.hpp"
-#include "node_access.hpp"
+#include "sim_node.hpp"
+#include "world/world_spec.hpp"
 
 namespace {
 
 constexpr const char* kTarget = "fuzz_sim";
 
-swarm::sim::SimNode& node() {
-  // One node (its world and airframe are loaded once); each input gets a fresh
-  // fleet, counters and agent table.
-  static swarm::sim::SimNode* n = [] {
+struct Shared {
+  swarm::scenario::ScenarioSpec spec;
+  std::shared_ptr<const swarm::world::World> world;  // built once
+};
+
+const Shared& shared() {
+  static const Shared s = [] {
     swarm::scenario::LoadOptions lo;
     lo.lcm_url = "memq://";
-    const auto spec = swarm::scenario::loadScenario(swarm::fuzz::repo("config/scenarios/paper_free_space.yaml"), lo);
-    return new swarm::sim::SimNode(spec, swarm::sim::SimOptions{});
+    Shared out;
+    out.spec = swarm::scenario::loadScenario(swarm::fuzz::repo("config/scenarios/paper_free_space.yaml"), lo);
+    out.world = std::make_shared<swarm::world::World>(
+        swarm::world::World::build(swarm::world::loadWorldFile(out.spec.world_path)));
+    return out;
   }();
-  return *n;
+  return s;
 }
 
-void reset(swarm::sim::SimNode& n) {
-  std::vector<std::pair<int, Eigen::Vector3d>> starts;
-  for (int id : n.spec_.physicalIds()) {
-    Eigen::Vector3d p = n.spec_.start_positions[static_cast<size_t>(id - 1)];
-    p.z() = 2.0;  // in the air: commands matter at once
-    starts.emplace_back(id, p);
-  }
-  swarm::simulation::FleetConfig fc;
-  fc.dt_control_s = n.spec_.timing.dt_control_s;
-  fc.command_timeout_s = n.spec_.timing.command_timeout_s;
-  fc.failsafe_land_after_s = n.spec_.timing.failsafe_land_after_s;
-  fc.seed = n.spec_.seed;
-  n.fleet_ = std::make_unique<swarm::simulation::Fleet>(fc, n.airframe_, starts, n.world_, n.spec_.sensor);
-  for (auto& [id, a] : n.agents_) {
-    a.ready = false;
-    a.live = true;
-    a.misses = 0;
-    a.cmd_tick = -1;
-    a.cmd_seqs = swarm::SequenceTracker{};
-  }
-  n.commands_applied_ = n.commands_rejected_ = 0;
-  n.now_tick_ = 0;
-  n.now_s_ = 0;
-  n.bus_->mutableCounters() = swarm::bridge::BusCounters{};
-  n.events_.clear();
+// A fresh node per input: its own fleet (every drone in the air, so commands
+// matter at once), counters and agent table.
+std::unique_ptr<swarm::sim::SimNode> freshNode() {
+  const Shared& sh = shared();
+  auto starts = swarm::simulation::fleetStarts(sh.spec);
+  for (auto& [id, p] : starts) p.z() = 2.0;
+  auto core = std::make_unique<swarm::simulation::SimCore>(sh.spec, sh.world, starts);
+  return std::make_unique<swarm::sim::SimNode>(sh.spec, swarm::sim::SimOptions{}, std::move(core));
 }
 
-void checkPhysics(swarm::sim::SimNode& n) {
-  const swarm::simulation::Fleet& f = *n.fleet_;
+void checkPhysics(const swarm::simulation::SimCore& core) {
+  const swarm::simulation::Fleet& f = core.fleet();
   for (int i = 0; i < f.size(); ++i) {
     const swarm::simulation::DroneView v = f.view(i);
     SWARM_FUZZ_CHECK(v.state.allFinite(), "drone " + std::to_string(v.id) + ": non-finite state");
@@ -71,37 +61,36 @@ void checkPhysics(swarm::sim::SimNode& n) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   namespace b = swarm::bridge;
-  swarm::sim::SimNode& n = node();
-  reset(n);
+  const std::unique_ptr<swarm::sim::SimNode> node = freshNode();
+  swarm::simulation::SimCore& core = node->core();
+  b::Bus& bus = node->bus();
+  const swarm::scenario::ScenarioSpec& spec = core.spec();
   swarm::fuzz::FuzzInput in(data, size);
   std::vector<std::string> heard;
-  for (int id : n.spec_.physicalIds()) heard.push_back(b::commandChannel(id));
-  for (int id : n.spec_.allIds()) heard.push_back(b::statusChannel(id));
-  const double dt_c = n.spec_.timing.dt_control_s, dt_p = n.spec_.timing.dt_physics_s;
-  const int substeps = static_cast<int>(std::lround(dt_c / dt_p));
+  for (int id : spec.physicalIds()) heard.push_back(b::commandChannel(id));
+  for (int id : spec.allIds()) heard.push_back(b::statusChannel(id));
+  std::vector<swarm::simulation::FleetEvent> events;
 
   int64_t published = 0, commands = 0;
   for (int r = 0; r < 48 && !in.empty(); ++r) {
     // Time goes on as in the simulator's loop: physics of the ticks passed.
     for (int t = in.u8() % 4; t > 0; --t) {
-      for (int s = 0; s < substeps; ++s) n.fleet_->step(n.now_s_ + s * dt_p, dt_p, n.events_);
-      n.fleet_->endTick(n.now_s_ + dt_c, n.events_);
-      n.events_.clear();
-      ++n.now_tick_;
-      n.now_s_ = n.now_tick_ * dt_c;
-      checkPhysics(n);
+      core.advance(events);
+      events.clear();
+      core.beginTick(core.tick() + 1);
+      checkPhysics(core);
     }
     const std::string& ch = heard[in.pick(heard.size())];
-    const std::vector<uint8_t> msg = swarm::fuzz::makeMessage(in, ch, n.now_tick_);
-    SWARM_FUZZ_CHECK(n.bus_->lcm().publish(ch, msg.data(), static_cast<unsigned>(msg.size())) == 0, "publish");
+    const std::vector<uint8_t> msg = swarm::fuzz::makeMessage(in, ch, core.tick());
+    SWARM_FUZZ_CHECK(bus.lcm().publish(ch, msg.data(), static_cast<unsigned>(msg.size())) == 0, "publish");
     ++published;
     commands += b::channelKind(ch) == "CMD";
-    n.bus_->drain();
+    bus.drain();
   }
-  const b::BusCounters& c = n.bus_->counters();
+  const b::BusCounters& c = bus.counters();
   SWARM_FUZZ_CHECK(c.received + c.rejectedTotal() == published, "a message was not counted exactly once");
-  SWARM_FUZZ_CHECK(n.commands_applied_ + n.commands_rejected_ <= commands, "more commands judged than received");
-  for (int s = 0; s < substeps * 5; ++s) n.fleet_->step(n.now_s_ + s * dt_p, dt_p, n.events_);
-  checkPhysics(n);
+  SWARM_FUZZ_CHECK(core.commandsApplied() + core.commandsRejected() <= commands, "more commands judged than received");
+  for (int t = 0; t < 5; ++t) core.advance(events);
+  checkPhysics(core);
   return 0;
 }
