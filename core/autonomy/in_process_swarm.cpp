@@ -2,164 +2,106 @@
 
 #include <cmath>
 
-#include "dynamics/airframe.hpp"
+#include "autonomy/agent_loop.hpp"
 #include "formation/stress.hpp"
 #include "formation/wing_span.hpp"
-#include "world/world.hpp"
-#include "world/world_spec.hpp"
+#include "simulation/sim_core.hpp"
 
 namespace swarm::autonomy {
 
 struct InProcessSwarm::Impl {
   scenario::ScenarioSpec spec;
-  formation::StressDesign stress;
-  dynamics::Airframe airframe;
-  std::shared_ptr<world::World> world;
-  std::unique_ptr<simulation::Fleet> fleet;
-  std::vector<std::unique_ptr<AgentBrain>> brains;  // index id-1
-  std::vector<Outputs> last;                        // outputs of the previous tick, index id-1
-  std::vector<bool> has_last;
-  std::vector<int64_t> last_tick;  // per agent: the tick of its last pose
-  std::vector<bool> stopped;       // per agent: stopAgent() was called
-  AffineInput affine;
-  int64_t k = 0;
-  std::vector<world::BeamReading> beams;
-  std::vector<simulation::NearbyDrone> nearby;
+  std::unique_ptr<simulation::SimCore> sim;
+  std::vector<std::unique_ptr<AgentLoop>> loops;  // index id-1
+  std::vector<std::vector<int>> readers;          // index id-1: the agents that read its pose
+  std::vector<Outputs> last;                      // outputs of the last step, index id-1
+  std::vector<bool> stopped;                      // per agent: stopAgent() was called
+  AffineInput affine;                             // the newest parameters published
+  simulation::DroneSense sense;
   std::vector<simulation::FleetEvent> events;
 
-  explicit Impl(const scenario::ScenarioSpec& s) : spec(s) {
-    stress = formation::designStress(spec.formation);
-    airframe = dynamics::loadAirframeFile(spec.airframe_path);
-    world = std::make_shared<world::World>(world::World::build(world::loadWorldFile(spec.world_path)));
-    std::vector<std::pair<int, Eigen::Vector3d>> starts;
-    for (int id : spec.physicalIds()) starts.emplace_back(id, spec.start_positions[static_cast<size_t>(id - 1)]);
-    simulation::FleetConfig fc;
-    fc.dt_control_s = spec.timing.dt_control_s;
-    fc.command_timeout_s = spec.timing.command_timeout_s;
-    fc.failsafe_land_after_s = spec.timing.failsafe_land_after_s;
-    fc.detect_range_m = spec.sensor.max_range_m;
-    fc.disturbance.max_force_N = spec.disturbance.max_force_N;
-    fc.disturbance.period_s = spec.disturbance.period_s;
-    fc.disturbance.horizontal_only = spec.formation.dimension == 2;
-    fc.planar = spec.formation.dimension == 2;
-    fc.seed = spec.seed;
-    fleet = std::make_unique<simulation::Fleet>(fc, airframe, starts, world, spec.sensor);
-    for (int id : spec.allIds()) brains.push_back(std::make_unique<AgentBrain>(spec, stress, airframe, id));
-    last.resize(brains.size());
-    has_last.assign(brains.size(), false);
-    last_tick.assign(brains.size(), -1);
-    stopped.assign(brains.size(), false);
+  static scenario::ScenarioSpec inLockstep(scenario::ScenarioSpec s) {
+    // One clock for everyone: the agents use their neighbours' poses of tick
+    // k-1, as over LCM in lockstep, whatever mode the scenario names.
+    s.lockstep = true;
+    return s;
+  }
+
+  explicit Impl(const scenario::ScenarioSpec& s) : spec(inLockstep(s)) {
+    sim = std::make_unique<simulation::SimCore>(spec);
+    const formation::StressDesign stress = formation::designStress(spec.formation);
+    for (int id : spec.allIds()) loops.push_back(std::make_unique<AgentLoop>(spec, stress, sim->airframe(), id));
+    readers.resize(loops.size());
+    for (const auto& l : loops)
+      for (int j : l->brain().neighbourIds()) readers[static_cast<size_t>(j - 1)].push_back(l->id());
+    last.resize(loops.size());
+    stopped.assign(loops.size(), false);
+    sim->beginTick(0);
   }
 
   SwarmSample step() {
-    const double dt = spec.timing.dt_control_s;
-    const double t = k * dt;
+    const int64_t k = sim->tick();
+    const double t = sim->t_s();
     SwarmSample sample;
     sample.t_s = t;
-    std::vector<Outputs> now(brains.size());
-    AffineInput next_affine = affine;
-    for (size_t i = 0; i < brains.size(); ++i) {
-      AgentBrain& b = *brains[i];
-      const int id = static_cast<int>(i) + 1;
-      if (stopped[i]) {
-        now[i] = last[i];  // its last pose is what its neighbours hold
-        now[i].has_affine = now[i].has_command = false;
-        continue;
+    // Each agent as its process does: the simulator's data of tick k in, one
+    // step, its messages out to those who hear them (they use them from k+1).
+    for (size_t i = 0; i < loops.size(); ++i) {
+      if (stopped[i]) continue;  // its last pose is what its neighbours hold
+      AgentLoop& loop = *loops[i];
+      const int id = loop.id();
+      if (loop.physical()) {
+        sim->sense(sim->fleet().indexOf(id), sense);
+        loop.onSense(sense);
+      } else {
+        loop.onSimTick(k, true);
       }
-      Inputs in;
-      in.tick = k;
-      in.t_s = t;
-      in.dt_s = dt;
-      in.affine = affine;
-      if (b.physical()) {
-        const int idx = fleet->indexOf(id);
-        const simulation::DroneView v = fleet->view(idx);
-        in.own.valid = true;
-        in.own.tick = k;
-        in.own.state = v.state;
-        in.own.a_W = v.a_W;
-        in.own.airborne = v.state.p_W.z() > 0.05;
-        fleet->sense(idx, beams);
-        for (size_t bi = 0; bi < beams.size(); ++bi)
-          if (beams[bi].status == world::beam_status::kHit)
-            in.hits.push_back(formation::RangeHit{beams[bi].hit_W.cast<double>(), static_cast<int>(bi)});
-          else if (beams[bi].status == world::beam_status::kNoReturn)
-            in.clear_ends_W.push_back(beams[bi].hit_W.cast<double>());
-        fleet->nearby(idx, nearby);
-        for (const auto& n : nearby) in.nearby.push_back(SeenDrone{n.id, n.p_W, n.v_W});
+      const StepMessages m = loop.step(k, t, true);
+      for (int r : readers[i]) loops[static_cast<size_t>(r - 1)]->onNeighbourPose(id, m.pose);
+      if (m.has_affine) {
+        for (const auto& l : loops) l->onAffine(m.affine);
+        affine.valid = true;
+        affine.source_id = id;
+        affine.tick = k;
+        affine.t_s = t;
+        affine.s = m.affine.s;
       }
-      for (int j : b.neighbourIds()) {
-        NeighbourPose np;
-        np.id = j;
-        if (has_last[static_cast<size_t>(j - 1)]) {
-          const Outputs& o = last[static_cast<size_t>(j - 1)];
-          np.tick = last_tick[static_cast<size_t>(j - 1)];
-          np.fresh = (k - np.tick) * dt <= spec.timing.neighbour_stale_s;
-          np.p_W = o.p_W;
-          np.v_W = o.v_W;
-          np.v_cmd_W = o.v_cmd_W;
-          np.a_W = o.a_W;
-        }
-        in.neighbours.push_back(np);
-      }
-      now[i] = b.step(in);
-      if (now[i].has_affine) {
-        next_affine.valid = true;
-        next_affine.source_id = id;
-        next_affine.tick = k;
-        next_affine.t_s = t;
-        next_affine.s = now[i].affine;
-      }
-      if (now[i].has_command) {
-        simulation::Command c;
-        c.seq = k;
-        c.tick = k;
-        c.mode = now[i].command_mode;
-        c.setpoint = now[i].setpoint;
-        c.a_des_W = now[i].a_des_W;
-        c.v_des_W = now[i].v_des_W;
-        fleet->submit(id, c, k, t);
-      }
-      sample.any_avoiding |= now[i].avoiding;
-      sample.any_reconfiguring |= now[i].reconfiguring;
+      if (m.has_command) sim->submit(id, m.command);
+      last[i] = m.out;
+      sample.any_avoiding |= m.out.avoiding;
+      sample.any_reconfiguring |= m.out.reconfiguring;
     }
+    const simulation::Fleet& fleet = sim->fleet();
     // Formation error at this tick, against the parameters of this tick.
-    if (next_affine.valid) {
+    if (affine.valid) {
       double e2 = 0;
       for (int id : spec.allIds()) {
         if (spec.roleOf(id) != scenario::Role::Follower) continue;
-        const Eigen::Vector3d p_star = next_affine.s.A * spec.formation.nominal[static_cast<size_t>(id - 1)] + next_affine.s.b;
-        const Eigen::Vector3d p = fleet->view(fleet->indexOf(id)).state.p_W;
+        const Eigen::Vector3d p_star = affine.s.A * spec.formation.nominal[static_cast<size_t>(id - 1)] + affine.s.b;
+        const Eigen::Vector3d p = fleet.view(fleet.indexOf(id)).state.p_W;
         const Eigen::Vector3d d = p - p_star;
         e2 += spec.formation.dimension == 2 ? d.head<2>().squaredNorm() : d.squaredNorm();
       }
       sample.formation_error_m = std::sqrt(e2);
     }
     std::vector<Eigen::Vector3d> p_drones, v_drones;
-    for (int i = 0; i < fleet->size(); ++i) {
-      p_drones.push_back(fleet->view(i).state.p_W);
-      v_drones.push_back(fleet->view(i).state.v_W);
+    for (int i = 0; i < fleet.size(); ++i) {
+      p_drones.push_back(fleet.view(i).state.p_W);
+      v_drones.push_back(fleet.view(i).state.v_W);
     }
     sample.wing_span_m = formation::wingSpan(p_drones, v_drones).value_or(0.0);
-    for (int i = 0; i < fleet->size(); ++i) {
-      const simulation::DroneView v = fleet->view(i);
+    for (int i = 0; i < fleet.size(); ++i) {
+      const simulation::DroneView v = fleet.view(i);
       sample.min_clearance_m = std::min(sample.min_clearance_m, v.clearance_m);
-      for (int j = i + 1; j < fleet->size(); ++j)
-        sample.min_interdrone_m = std::min(sample.min_interdrone_m, (v.state.p_W - fleet->view(j).state.p_W).norm());
+      for (int j = i + 1; j < fleet.size(); ++j)
+        sample.min_interdrone_m = std::min(sample.min_interdrone_m, (v.state.p_W - fleet.view(j).state.p_W).norm());
     }
-    const int substeps = static_cast<int>(std::lround(dt / spec.timing.dt_physics_s));
-    for (int s = 0; s < substeps; ++s) fleet->step(t + s * spec.timing.dt_physics_s, spec.timing.dt_physics_s, events);
-    fleet->endTick(t + dt, events);
+    sim->advance(events);
     for (const auto& e : events)
       if (e.kind == simulation::FleetEvent::Kind::CollisionObstacle || e.kind == simulation::FleetEvent::Kind::CollisionDrone)
         ++sample.collisions;
     events.clear();
-    last = now;
-    has_last.assign(brains.size(), true);
-    for (size_t i = 0; i < brains.size(); ++i)
-      if (!stopped[i]) last_tick[i] = k;
-    affine = next_affine;
-    ++k;
+    sim->beginTick(k + 1);
     return sample;
   }
 };
@@ -167,12 +109,13 @@ struct InProcessSwarm::Impl {
 InProcessSwarm::InProcessSwarm(const scenario::ScenarioSpec& spec) : impl_(std::make_unique<Impl>(spec)) {}
 InProcessSwarm::~InProcessSwarm() = default;
 SwarmSample InProcessSwarm::step() { return impl_->step(); }
-double InProcessSwarm::time_s() const { return impl_->k * impl_->spec.timing.dt_control_s; }
-const simulation::Fleet& InProcessSwarm::fleet() const { return *impl_->fleet; }
+double InProcessSwarm::time_s() const { return impl_->sim->t_s(); }
+const simulation::Fleet& InProcessSwarm::fleet() const { return impl_->sim->fleet(); }
 
 Eigen::Vector3d InProcessSwarm::position(int id) const {
-  const int idx = impl_->fleet->indexOf(id);
-  if (idx >= 0) return impl_->fleet->view(idx).state.p_W;
+  const simulation::Fleet& fleet = impl_->sim->fleet();
+  const int idx = fleet.indexOf(id);
+  if (idx >= 0) return fleet.view(idx).state.p_W;
   return impl_->last[static_cast<size_t>(id - 1)].p_W;
 }
 

@@ -1,6 +1,8 @@
-// The whole swarm in one process, without middleware: every agent's brain
-// and the simulated fleet stepped together on one clock, with the same
-// one-tick neighbour delay as lockstep over LCM. For closed-loop tests of the
+// The whole swarm in one process, without middleware: every agent's loop
+// (AgentLoop) and the simulator's (SimCore) stepped together on one clock -
+// the very classes swarm-agent and swarm-sim run - so a flight here is the
+// lockstep flight over LCM, tick for tick and bit for bit
+// (tests/system/two_ways_test.cpp). For closed-loop tests of the
 // control stack, for tuning, and as the upper bound in the lockstep benchmark.
 // Pure: no LCM, no clock.
 #pragma once

@@ -40,3 +40,10 @@ add_executable(replay_test replay_test.cpp)
 target_link_libraries(replay_test PRIVATE swarm_systest GTest::gtest GTest::gtest_main)
 add_dependencies(replay_test swarm-launch swarm-sim swarm-agent swarm-replay-agent)
 swarm_add_system_test(replay_test Replay.UnchangedAgentReproducesItsRecordedCommands "system" 300)
+
+# Issue 16: the same flight through the processes and in one process, bit for bit.
+add_executable(two_ways_test two_ways_test.cpp)
+target_link_libraries(two_ways_test PRIVATE swarm_systest swarm_autonomy swarm_wire swarm_lcmtypes GTest::gtest GTest::gtest_main)
+add_dependencies(two_ways_test swarm-launch swarm-sim swarm-agent swarm-record)
+swarm_add_system_test(two_ways_test TwoWays.PaperSevenAgentsFlyTheSameInProcessAndOverLcm "system" 300)
+swarm_add_system_test(two_ways_test TwoWays.ThirtyAgentGridFliesTheSameInProcessAndOverLcm "system" 400)
