@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "agent_node.hpp"
+#include "bridge/load_scenario.hpp"
 #include "bridge/process_cli.hpp"
 #include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
@@ -33,7 +34,7 @@ int doMain(int argc, char** argv) {
 
   swarm::bridge::installStopHandlers();
   swarm::bridge::dieWithParent();
-  const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(args.path, args.overrides);
+  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(args.path, args.overrides);
   swarm::agent::AgentNode node(spec, id, opt);
   // Setup (the scenario, the stress design: dense N x N work for an
   // N-agent formation) leaves freed heap behind that glibc keeps; give it

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "bridge/load_scenario.hpp"
 #include "bridge/process_cli.hpp"
 #include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
@@ -37,7 +38,7 @@ int doMain(int argc, char** argv) {
 
   swarm::bridge::installStopHandlers();
   swarm::bridge::dieWithParent();
-  const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(args.path, args.overrides);
+  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(args.path, args.overrides);
   swarm::sim::SimNode node(spec, opt);
   malloc_trim(0);  // return the heap that setup (world, formation) freed
   const int rc = node.run();

@@ -6,8 +6,6 @@
 #include <random>
 #include <set>
 
-#include "bridge/channels.hpp"
-#include "bridge/lcm_url.hpp"
 #include "scenario/lattice.hpp"
 
 namespace swarm::scenario {
@@ -197,19 +195,6 @@ std::vector<int> ScenarioSpec::allIds() const {
   return out;
 }
 
-std::string defaultLcmUrl(int num_agents) {
-  // mpudpm maps every channel onto one of nports ports (by a hash of its
-  // name), so a process only wakes for the ports of the channels it
-  // subscribes to. ~4 ports per channel, and of those counts the one that
-  // keeps the swarm's channels off LCM's internal ports and apart from each
-  // other (bridge::choosePortCount). The stock lcm-logger joins every port it
-  // learns of through select(), so stay well under FD_SETSIZE (1024).
-  const std::vector<std::string> channels = bridge::swarmChannels(num_agents);
-  const int lo = std::clamp(4 * static_cast<int>(channels.size()), 64, 900);
-  const int nports = bridge::choosePortCount(channels, lo, std::min(lo + 100, 1000));
-  return "mpudpm://239.255.76.67:7667?ttl=0&nports=" + std::to_string(nports) + "&recv_buf_size=4194304";
-}
-
 ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   const Node root = Node::loadFile(path);
   const Node n = root.child("scenario");
@@ -259,7 +244,11 @@ ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   checkFileExists(n, "world", s.world_path);
   s.airframe_path = n.resolvePath(n.getString("airframe"));
   checkFileExists(n, "airframe", s.airframe_path);
-  s.lcm_url = n.getString("lcm_url", defaultLcmUrl(s.numAgents()));
+  // Left out: the bridge chooses (bridge::defaultLcmUrl, for this many agents).
+  if (n.has("lcm_url")) {
+    s.lcm_url = n.getString("lcm_url");
+    if (s.lcm_url.empty()) n.fail("lcm_url", "must not be empty (leave it out for the default)");
+  }
 
   if (n.has("roles")) {
     if (generated) n.fail("roles", "roles of a generated formation are set by its generator; remove this section");

@@ -120,7 +120,7 @@ struct ScenarioSpec {
   formation::FormationSpec formation;
   double duration_s = 30.0;
   uint64_t seed = 1;
-  std::string lcm_url;
+  std::string lcm_url;              // "" when the file names none: the bridge's default (bridge::loadScenario)
   bool lockstep = true;
   Timing timing;
   Roles roles;
@@ -160,9 +160,5 @@ struct LoadOptions {
 /// inconsistent: a missing file, an unknown key, an id not in the formation,
 /// a role on a follower, a start position list of the wrong length.
 ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt = {});
-
-/// Default LCM URL: mpudpm (one port per channel hash, so a process only
-/// receives the channels it subscribes to), never leaving the host (ttl=0).
-std::string defaultLcmUrl(int num_agents);
 
 }  // namespace swarm::scenario

@@ -3,8 +3,11 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 
+#include <algorithm>
 #include <regex>
 #include <stdexcept>
+
+#include "bridge/channels.hpp"
 
 namespace swarm::bridge {
 namespace {
@@ -89,6 +92,19 @@ int choosePortCount(const std::vector<std::string>& channels, int min_ports, int
     }
   }
   return best;
+}
+
+std::string defaultLcmUrl(int num_agents) {
+  // mpudpm maps every channel onto one of nports ports (by a hash of its
+  // name), so a process only wakes for the ports of the channels it
+  // subscribes to. ~4 ports per channel, and of those counts the one that
+  // keeps the swarm's channels off LCM's internal ports and apart from each
+  // other (choosePortCount). The stock lcm-logger joins every port it
+  // learns of through select(), so stay well under FD_SETSIZE (1024).
+  const std::vector<std::string> channels = swarmChannels(num_agents);
+  const int lo = std::clamp(4 * static_cast<int>(channels.size()), 64, 900);
+  const int nports = choosePortCount(channels, lo, std::min(lo + 100, 1000));
+  return "mpudpm://239.255.76.67:7667?ttl=0&nports=" + std::to_string(nports) + "&recv_buf_size=4194304";
 }
 
 }  // namespace swarm::bridge

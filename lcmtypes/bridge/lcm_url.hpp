@@ -39,4 +39,9 @@ const std::vector<std::string>& lcmInternalChannels();
 /// not); then the fewest channels that share a port. Ties: the smallest count.
 int choosePortCount(const std::vector<std::string>& channels, int min_ports, int max_ports);
 
+/// The LCM URL of a swarm of num_agents whose scenario names none: mpudpm
+/// (one port per channel hash, so a process only receives the channels it
+/// subscribes to), never leaving the host (ttl=0).
+std::string defaultLcmUrl(int num_agents);
+
 }  // namespace swarm::bridge

@@ -6,7 +6,7 @@
 # (tools/faults) runs the label and prints the table.
 add_library(swarm_faulttest fault_support.cpp run_timeline.cpp)
 target_include_directories(swarm_faulttest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_faulttest PUBLIC swarm_systest swarm_logio swarm_scenario PkgConfig::LCM
+target_link_libraries(swarm_faulttest PUBLIC swarm_systest swarm_logio swarm_scenario swarm_wire PkgConfig::LCM
                       nlohmann_json::nlohmann_json GTest::gtest)
 target_compile_definitions(swarm_faulttest PUBLIC
   SWARM_FAULT_RESULTS_DEFAULT="${CMAKE_BINARY_DIR}/fault-results")

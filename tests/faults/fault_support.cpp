@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bridge/lcm_url.hpp"
 #include "run_helpers.hpp"
 #include "scenario/scenario.hpp"
 #include "swarmmsg/sim_tick_t.hpp"
@@ -23,7 +24,7 @@ namespace fs = std::filesystem;
 namespace swarm::faulttest {
 
 std::string lcmUrl(int ttl) {
-  std::string url = scenario::defaultLcmUrl(kAgents);
+  std::string url = bridge::defaultLcmUrl(kAgents);
   const std::string from = "ttl=0", to = "ttl=" + std::to_string(ttl);
   const size_t at = url.find(from);
   if (at != std::string::npos) url.replace(at, from.size(), to);

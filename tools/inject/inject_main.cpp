@@ -29,6 +29,7 @@
 #include "bad_messages.hpp"
 #include "bridge/auth.hpp"
 #include "bridge/channels.hpp"
+#include "bridge/load_scenario.hpp"
 #include "bridge/message_checks.hpp"
 #include "bridge/runtime.hpp"
 #include "log_reader.hpp"
@@ -191,7 +192,7 @@ int doMain(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   swarm::bridge::installStopHandlers();
-  const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(scenario_path);
+  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(scenario_path);
   if (lcm_url.empty()) lcm_url = spec.lcm_url;
   std::vector<BadClass> classes;
   for (const std::string& n : class_names) {

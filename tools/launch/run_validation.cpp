@@ -1,6 +1,7 @@
 #include "run_validation.hpp"
 
 #include "bridge/auth.hpp"
+#include "bridge/load_scenario.hpp"
 #include "dynamics/airframe.hpp"
 #include "formation/stress.hpp"
 #include "scenario/scenario.hpp"
@@ -17,7 +18,7 @@ RunPlan validateRun(const std::string& scenario_path, std::optional<int> agents,
   opt.duration_s = duration_s;
   opt.lcm_url = lcm_url;
   opt.auth_key_file = auth_key_file;
-  const scenario::ScenarioSpec spec = scenario::loadScenario(scenario_path, opt);
+  const scenario::ScenarioSpec spec = bridge::loadScenario(scenario_path, opt);
   // The same checks the processes make at start, so they cannot fail later.
   const formation::StressDesign design = formation::designStress(spec.formation);
   dynamics::loadAirframeFile(spec.airframe_path);

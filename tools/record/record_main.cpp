@@ -30,6 +30,7 @@
 #include "answer_ledger.hpp"
 #include "bridge/bus.hpp"
 #include "bridge/channels.hpp"
+#include "bridge/load_scenario.hpp"
 #include "bridge/process_cli.hpp"
 #include "bridge/runtime.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
@@ -60,7 +61,7 @@ int doMain(int argc, char** argv) {
 
   b::installStopHandlers();
   b::dieWithParent();
-  const swarm::scenario::ScenarioSpec spec = swarm::scenario::loadScenario(args.path, args.overrides);
+  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(args.path, args.overrides);
   auto log = std::make_unique<lcm::LogFile>(out_path, "w");
   if (!log->good()) {
     std::cerr << "swarm-record: cannot write " << out_path << "\n";

@@ -8,6 +8,7 @@
 
 #include "lcm_round_trip.hpp"
 #include "loop_baseline.hpp"
+#include "bridge/load_scenario.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::timing {
@@ -72,7 +73,7 @@ TimingResult runTiming(const TimingOptions& opt) {
   lo.agents = opt.agents;
   lo.mode = opt.mode;
   lo.duration_s = opt.duration_s;
-  const scenario::ScenarioSpec spec = scenario::loadScenario(opt.scenario, lo);
+  const scenario::ScenarioSpec spec = bridge::loadScenario(opt.scenario, lo);
   r.scenario_name = spec.name;
   r.lcm_url = spec.lcm_url;
   r.agent_ids = spec.allIds();
