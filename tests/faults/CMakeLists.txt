@@ -4,7 +4,7 @@
 # bridge, relay: tools/netfault). Each writes one JSON result row to
 # $SWARM_FAULT_RESULTS_DIR (default <build>/fault-results); swarm-faults
 # (tools/faults) runs the label and prints the table.
-add_library(swarm_faulttest fault_support.cpp run_timeline.cpp)
+add_library(swarm_faulttest fault_support.cpp fault_timeline.cpp)
 target_include_directories(swarm_faulttest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_faulttest PUBLIC swarm_systest swarm_logio swarm_scenario PkgConfig::LCM
                       nlohmann_json::nlohmann_json GTest::gtest)

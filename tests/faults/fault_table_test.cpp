@@ -14,6 +14,7 @@ namespace fs = std::filesystem;
 using swarm::faults::cell;
 using swarm::faults::markdownTable;
 using swarm::faults::readRows;
+using swarm::faults::resultCell;
 
 namespace {
 
@@ -61,6 +62,25 @@ TEST(FaultTable, MarkdownHasTheColumnsAndOneLinePerRow) {
   EXPECT_NE(md.find("| messages lost | messages late | messages duplicate | publish failures |"), std::string::npos);
   EXPECT_NE(md.find("FAIL"), std::string::npos);
   EXPECT_EQ(std::count(md.begin(), md.end(), '\n'), 4);
+}
+
+}  // namespace
+
+namespace {
+
+// The 20% loss and 50 ms delay rows pass on safety alone: the table must not call them a plain pass.
+TEST(FaultTable, APassedFlightThatNeverConvergedSaysSo) {
+  const nlohmann::json converged = {{"fault", "loss 5%"}, {"convergence_time_s", 4.2}, {"passed", true}};
+  const nlohmann::json unconverged = {{"fault", "loss 20%"}, {"convergence_time_s", nullptr}, {"passed", true}};
+  const nlohmann::json failed = {{"fault", "loss 20%"}, {"convergence_time_s", nullptr}, {"passed", false}};
+  const nlohmann::json no_flight = {{"fault", "garbage run_info"}, {"passed", true}};
+  EXPECT_EQ(resultCell(converged), "pass");
+  EXPECT_EQ(resultCell(unconverged), "converged: no");
+  EXPECT_EQ(resultCell(failed), "FAIL");
+  EXPECT_EQ(resultCell(no_flight), "pass");
+  const std::string md = markdownTable({converged, unconverged});
+  EXPECT_NE(md.find("| converged: no |"), std::string::npos);
+  EXPECT_NE(md.find("| pass |"), std::string::npos);
 }
 
 }  // namespace

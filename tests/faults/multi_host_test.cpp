@@ -16,7 +16,7 @@
 
 #include "fault_support.hpp"
 #include "run_helpers.hpp"
-#include "run_timeline.hpp"
+#include "fault_timeline.hpp"
 
 namespace fs = std::filesystem;
 using namespace swarm::faulttest;
@@ -64,7 +64,7 @@ TEST_F(MultiHost, ThreeHostsFlyPartitionAndHeal) {
 
   const nlohmann::json m = readJson(dir + "/metrics.json");
   takeMetrics(m);
-  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  const FaultTimeline tl = FaultTimeline::read(dir + "/swarm.lcmlog");
   const ErrorSeries err = ErrorSeries::read(dir);
   // 1. The scenario flies across the LAN: formed before the cut.
   ASSERT_FALSE(m["convergence_time_s"].is_null());

@@ -18,7 +18,7 @@
 
 #include "fault_support.hpp"
 #include "run_helpers.hpp"
-#include "run_timeline.hpp"
+#include "fault_timeline.hpp"
 
 namespace fs = std::filesystem;
 using namespace swarm::faulttest;
@@ -73,7 +73,7 @@ TEST_F(ProcessFaults, KilledFollowerFailsafesRestartsAndRejoins) {
 
   const nlohmann::json m = readJson(dir + "/metrics.json");
   takeMetrics(m);
-  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  const FaultTimeline tl = FaultTimeline::read(dir + "/swarm.lcmlog");
   const auto last_pose = tl.lastPoseBeforeRestart(kVictim);
   ASSERT_TRUE(last_pose);
   const double t_dead = last_pose->tick * tl.dt_s;
@@ -157,7 +157,7 @@ TEST_F(ProcessFaults, KilledFrontFollowerIsAvoided) {
 
   const nlohmann::json m = readJson(dir + "/metrics.json");
   takeMetrics(m);
-  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  const FaultTimeline tl = FaultTimeline::read(dir + "/swarm.lcmlog");
   // The failsafe that follows the kill (a loaded machine can also delay a
   // command past command_timeout_s before it).
   double t_hover = -1;
@@ -210,7 +210,7 @@ TEST_F(ProcessFaults, KilledPilotIsReplacedBySuccessor) {
 
   const nlohmann::json m = readJson(dir + "/metrics.json");
   takeMetrics(m);
-  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  const FaultTimeline tl = FaultTimeline::read(dir + "/swarm.lcmlog");
   // Who published SWARM_AFFINE: the pilot until it died, then the successor only.
   int64_t last_from_pilot = -1, first_from_successor = -1, pilot_after = 0, others = 0;
   for (const AffineStamp& a : tl.affines) {
@@ -289,7 +289,7 @@ TEST_F(ProcessFaults, KilledSimulatorStopsEveryAgent) {
   ASSERT_EQ(died.size(), 1u);
   EXPECT_EQ(died[0].value("code", 0), SIGKILL);
   EXPECT_TRUE(eventsOfKind(events, "agent_stopped").empty()) << "every agent stopped by itself";
-  const RunTimeline tl = RunTimeline::read(dir + "/swarm.lcmlog");
+  const FaultTimeline tl = FaultTimeline::read(dir + "/swarm.lcmlog");
   ASSERT_GT(tl.last_sim_log_utime, 0);
   double worst = 0, best = 1e9;
   std::vector<double> detections;

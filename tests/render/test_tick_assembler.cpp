@@ -30,7 +30,7 @@ swarmmsg::sim_tick_t clock(int64_t tick) { return at<swarmmsg::sim_tick_t>(tick)
 
 TEST(TickAssembler, KeepsMessagesThatArriveAfterTheirTickUntilTheLag) {
   std::vector<TickSnapshot> out;
-  TickAssembler a(2, [&](const TickSnapshot& s) { out.push_back(s); });
+  TickAssembler a(1, [&](const TickSnapshot& s) { out.push_back(s); });
   // Tick 0: states, the clock, then poses once the next tick has started.
   a.add(state(0, 1));
   a.add(clock(0));
@@ -55,7 +55,7 @@ TEST(TickAssembler, KeepsMessagesThatArriveAfterTheirTickUntilTheLag) {
 
 TEST(TickAssembler, ReleasesTicksInOrderEvenWhenMessagesInterleave) {
   std::vector<int64_t> order;
-  TickAssembler a(3, [&](const TickSnapshot& s) { order.push_back(s.tick); });
+  TickAssembler a(2, [&](const TickSnapshot& s) { order.push_back(s.tick); });
   for (int64_t k : {1, 0, 2, 4, 3, 5, 9}) a.add(state(k, 1));
   a.finish();
   EXPECT_EQ(order, (std::vector<int64_t>{0, 1, 2, 3, 4, 5, 9}));

@@ -10,7 +10,7 @@ target_link_libraries(report_test_support PUBLIC swarm_logio nlohmann_json::nloh
 
 swarm_add_gtest(NAME report_metrics_test
   SOURCES formation_error_test.cpp series_analysis_test.cpp collision_episodes_test.cpp
-          status_totals_test.cpp payload_guard_test.cpp run_accumulator_test.cpp
+          status_totals_test.cpp run_accumulator_test.cpp
           obstacle_footprint_test.cpp plot_outputs_test.cpp
   LIBS swarm_report report_test_support)
 

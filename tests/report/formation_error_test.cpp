@@ -3,12 +3,12 @@
 
 #include <cmath>
 
-#include "formation_error.hpp"
+#include "formation_target.hpp"
 
-using swarm::report::AffineMap;
-using swarm::report::stackedNorm;
-using swarm::report::targetPosition;
-using swarm::report::trackingError;
+using swarm::logio::AffineMap;
+using swarm::logio::stackedNorm;
+using swarm::logio::targetPosition;
+using swarm::logio::trackingError;
 
 TEST(FormationError, TwoDimensionalUsesUpperLeftBlockAndKeepsAltitude) {
   AffineMap m;

@@ -3,7 +3,7 @@
 
 #include "status_totals.hpp"
 
-using namespace swarm::report;
+using namespace swarm::logio;
 
 namespace {
 AgentCounters misses(int64_t n) {

@@ -60,6 +60,15 @@ std::string cell(const nlohmann::json& row, const std::string& key, int decimals
   return out.empty() ? "-" : out;
 }
 
+std::string resultCell(const nlohmann::json& row) {
+  if (!row.value("passed", false)) return "FAIL";
+  // A flight row carries convergence_time_s (null: the formation never
+  // settled within tolerance). A row that passes without converging passed
+  // what was asked of it (safety), and the table says it did not converge.
+  if (row.contains("convergence_time_s") && row["convergence_time_s"].is_null()) return "converged: no";
+  return "pass";
+}
+
 std::string markdownTable(const std::vector<nlohmann::json>& rows) {
   std::ostringstream o;
   // Lost, late and duplicate are three counts (SequenceTracker): a message
@@ -73,7 +82,7 @@ std::string markdownTable(const std::vector<nlohmann::json>& rows) {
       << cell(r, "collisions") << " | " << cell(r, "messages_rejected") << " | " << cell(r, "messages_dropped") << " | "
       << cell(r, "messages_late") << " | " << cell(r, "messages_duplicate") << " | " << cell(r, "publish_failed") << " | "
       << cell(r, "formation_error_final_m", 3) << " | " << cell(r, "min_interdrone_distance_m", 2) << " | "
-      << (passed ? "pass" : "FAIL") << " |\n";
+      << resultCell(r) << " |\n";
   }
   return o.str();
 }

@@ -23,8 +23,12 @@ std::vector<nlohmann::json> readRows(const std::string& dir);
 
 /// The markdown table: fault | injected | what the swarm did | collisions |
 /// messages rejected | messages lost | messages late | messages duplicate | publish failures |
-/// final formation error | closest pair | result.
+/// final formation error | closest pair | result (resultCell).
 std::string markdownTable(const std::vector<nlohmann::json>& rows);
+
+/// The result column: "FAIL"; "converged: no" for a passed flight row whose
+/// convergence_time_s is null (it passed on safety alone); else "pass".
+std::string resultCell(const nlohmann::json& row);
 
 /// A cell: '|' escaped, newlines as spaces, null/missing as "-".
 std::string cell(const nlohmann::json& row, const std::string& key, int decimals = -1);

@@ -1,4 +1,4 @@
-add_executable(swarm-launch launch_main.cpp supervisor.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
+add_executable(swarm-launch launch_main.cpp launch_timing.cpp supervisor.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
                             agent_command.cpp)
 target_link_libraries(swarm-launch PRIVATE swarm_logio swarm_lcm_tools swarm_scenario swarm_dynamics swarm_world swarm_bridge
                       CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -11,7 +11,13 @@
 // what each process reports having published at its exit (DIR/published/
 // *.json -> DIR/log_audit.json, folded into DIR/metrics.json as "log_audit");
 // then writes DIR/metrics.json, CSV series and plots (swarm-report) and, with
-// --render, images (swarm-render).
+// --render, images (swarm-render). At the end it prints the whole command's
+// real-time factor (simulated seconds / wall seconds from its start until the
+// report is done) beside the simulator's own, and the wall time of each phase
+// (launch_timing.hpp; also DIR/launch_timing.json).
+//
+// Keeping the log small: --log-scans-every N (lockstep, swarm-record) writes
+// the range beams of every N-th tick only; --no-plots makes no gnuplot figures.
 //
 // Multi-host runs: --hosts K places agent i in the network namespace
 // <host-prefix>((i-1) mod K) (made beforehand, e.g. tools/netfault/netns.sh lan),
@@ -49,6 +55,7 @@
 #include "bridge/runtime.hpp"
 #include "channel_audit.hpp"
 #include "formation/formation_writer.hpp"
+#include "launch_timing.hpp"
 #include "logger_warmup.hpp"
 #include "recorder_check.hpp"
 #include "run_validation.hpp"
@@ -75,6 +82,8 @@ struct Options {
   std::optional<double> restart_delay_s;
   bool end_on_agent_death = false;
   bool no_report = false;
+  bool no_plots = false;
+  int64_t log_scans_every = 1;
   int logger_nice = 5;
   std::string recorder = swarm::bridge::lcm_tools::kLogger;
   bool recorder_given = false;      // --recorder: record with that lcm-logger, never in the barrier
@@ -139,7 +148,9 @@ int runReport(const Options& o, const std::string& bin, EventLog& ev) {
   if (o.no_report) return 0;
   const std::string log = o.out_dir + "/swarm.lcmlog";
   Supervisor sup;
-  ChildSpec rep{"report", {bin + "/swarm-report", log, "--out", o.out_dir}, o.out_dir + "/logs/report.log"};
+  std::vector<std::string> rep_argv{bin + "/swarm-report", log, "--out", o.out_dir};
+  if (o.no_plots) rep_argv.push_back("--no-plots");
+  ChildSpec rep{"report", rep_argv, o.out_dir + "/logs/report.log"};
   int rc = 0;
   auto wait_child = [&](const ChildSpec& spec) -> int {
     try {
@@ -211,6 +222,7 @@ void printSummary(const std::string& dir) {
 }
 
 int doMain(int argc, char** argv) {
+  swarm::launch::LaunchTiming timing;  // starts now
   Options o;
   CLI::App app{"Runs a swarm scenario: lcm-logger, swarm-sim and one swarm-agent per agent."};
   app.add_option("scenario", o.scenario, "scenario YAML file")->required();
@@ -230,6 +242,11 @@ int doMain(int argc, char** argv) {
       ->check(CLI::Range(0.0, 3600.0));
   app.add_flag("--end-on-agent-death", o.end_on_agent_death, "end the run when an agent dies");
   app.add_flag("--no-report", o.no_report, "skip swarm-report after the run");
+  app.add_flag("--no-plots", o.no_plots, "swarm-report without plots (metrics.json and CSV only; for sweeps)");
+  app.add_option("--log-scans-every", o.log_scans_every,
+                 "lockstep with swarm-record: log the range beams of every N-th tick only (states, message counts and "
+                 "the flight unchanged); the scans are ~57% of a log")
+      ->check(CLI::PositiveNumber);
   app.add_option("--logger-nice", o.logger_nice,
                  "niceness of lcm-logger (default 5: it yields to the simulator and agents, and catches up in "
                  "batches; negative values need privilege)")
@@ -293,6 +310,11 @@ int doMain(int argc, char** argv) {
   // anything starts.
   const bool recorder_barrier = plan.mode == "lockstep" && !o.no_recorder_barrier && !o.recorder_given;
   if (recorder_barrier) o.recorder = bin + "/swarm-record";
+  if (o.log_scans_every > 1 && !recorder_barrier) {
+    std::cerr << "swarm-launch: --log-scans-every needs the lockstep recorder (swarm-record in the barrier); "
+                 "lcm-logger writes every message as it is\n";
+    return 1;
+  }
   const std::string shim = bin + "/libswarm_lcm_queue_shim.so";
   const swarm::launch::RecorderCheck recorder =
       recorder_barrier ? swarm::launch::checkProjectRecorder(o.recorder, swarm::bridge::lcm_tools::kLibrary)
@@ -309,7 +331,8 @@ int doMain(int argc, char** argv) {
   if (o.out_dir.empty()) o.out_dir = "runs/" + plan.name + "-" + nowStamp();
   fs::remove_all(o.out_dir + "/logs");  // one run's process logs, not appended to the last one's
   fs::create_directories(o.out_dir + "/logs");
-  for (const char* f : {"swarm.lcmlog", "metrics.json", "launch_events.jsonl", "processes.json", "log_audit.json"})
+  for (const char* f : {"swarm.lcmlog", "metrics.json", "launch_events.jsonl", "processes.json", "log_audit.json",
+                        "launch_timing.json", "report_timing.json"})
     fs::remove(o.out_dir + "/" + f);
   const std::string reports_dir = fs::absolute(o.out_dir + "/published").string();
   fs::remove_all(reports_dir);
@@ -350,6 +373,10 @@ int doMain(int argc, char** argv) {
       // On the lockstep critical path: at normal priority, with no queue
       // limit (the barrier bounds how far it can fall behind).
       std::vector<std::string> argv{o.recorder, "-q", "--barrier", "--out", log_path};
+      if (o.log_scans_every > 1) {
+        argv.push_back("--scans-every");
+        argv.push_back(std::to_string(o.log_scans_every));
+      }
       argv.insert(argv.end(), common.begin(), common.end());
       sup.start(ChildSpec{"logger", argv, o.out_dir + "/logs/logger.log", 2 /*SIGINT: writes what is queued*/, 0});
     } else {
@@ -464,6 +491,7 @@ int doMain(int argc, char** argv) {
   try {
     ChildSpec sim{"sim", sim_argv, o.out_dir + "/logs/sim.log"};
     sim.netns = o.sim_netns;
+    timing.flight_start = swarm::launch::LaunchTiming::Clock::now();
     sup.start(sim);
     for (int id : plan.agent_ids) sup.start(agentSpec(id));
   } catch (const std::exception& e) {
@@ -482,6 +510,7 @@ int doMain(int argc, char** argv) {
   while (!sim_done) {
     for (const ExitInfo& e : sup.reap()) {
       if (e.name == "sim") {
+        timing.flight_end = swarm::launch::LaunchTiming::Clock::now();
         sim_done = true;
         if (e.signaled || e.code != 0) {
           ev.note("sim_died", "simulator died: " + e.describe() + "; ending the run",
@@ -610,11 +639,21 @@ int doMain(int argc, char** argv) {
   // After Ctrl-C the log is kept but no report is made: the user asked to stop.
   const bool interrupted = rc == 130;
   if (interrupted) std::cerr << "swarm-launch: interrupted; the log so far is " << o.out_dir << "/swarm.lcmlog\n";
+  timing.report_start = swarm::launch::LaunchTiming::Clock::now();
+  if (timing.flight_end < timing.flight_start) timing.flight_end = timing.report_start;  // the simulator never ended
   const int rep = interrupted ? 0 : runReport(o, bin, ev);
   foldAuditIntoMetrics(o.out_dir, audit_json);
+  timing.end = swarm::launch::LaunchTiming::Clock::now();
   if (!interrupted && rep == 0 && !o.quiet) printSummary(o.out_dir);
   // Always said, quiet or not: a run whose log is incomplete is not a result.
   std::cout << (audit.complete() ? "" : "run incomplete: ") << audit.summary() << "\n";
+  if (rc == 0 && rep == 0) {  // a run that flew to its end and was reported
+    timing.simulated_s = plan.duration_s;
+    swarm::launch::readReportFigures(o.out_dir, timing);
+    std::ofstream(o.out_dir + "/launch_timing.json") << timing.toJson().dump(2) << "\n";
+    ev.note("timing", timing.summary(), timing.toJson(), /*echo=*/false);
+    std::cout << timing.summary() << "\n";
+  }
   if (rc == 0 && rep != 0) rc = 6;
   if (rc == 0 && !audit.complete() && !o.allow_incomplete_log) rc = 7;
   return rc;

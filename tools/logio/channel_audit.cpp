@@ -6,11 +6,9 @@
 #include <fstream>
 #include <set>
 #include <thread>
-#include <unordered_set>
 
 #include "bridge/channels.hpp"
-#include "log_reader.hpp"
-#include "run_decoder.hpp"
+#include "run_timeline.hpp"
 
 namespace swarm::logio {
 namespace {
@@ -28,12 +26,6 @@ bool owns(const std::string& process, const std::string& channel) {
   const auto id = bridge::channelId(channel);
   return id && process == "agent-" + std::to_string(*id);
 }
-
-// Per sequence key: numbers seen and the highest so far.
-struct SeqState {
-  std::unordered_set<int64_t> seen;
-  int64_t highest = INT64_MIN;
-};
 
 std::string fmtCount(int64_t n) { return std::to_string(n); }
 
@@ -70,37 +62,23 @@ ChannelAudit auditChannels(const std::string& log_path, const std::vector<Expect
   for (const auto& [p, n] : starts)
     if (n > 1) restarted.insert(p);
 
-  std::map<std::string, SeqState> seqs;
-  std::string channel;
-  auto sequence = [&](const std::string& key, int64_t seq) {
-    ChannelTally& t = a.channels[channel];
+  // Duplicate and late by the timeline's one rule (sequence_tracker.hpp),
+  // per stream, summed per channel. Other programs' channels are not decoded.
+  RunTimeline timeline;
+  const LogPass pass = timeline.read(log_path, {}, [](const std::string& ch) { return bridge::channelKind(ch).empty(); });
+  a.log_error = pass.open_error;
+  a.log_damage = pass.damage;
+  for (const auto& [ch, size] : timeline.channelSizes()) {
+    if (bridge::channelKind(ch).empty())
+      a.other_messages += size.events;
+    else
+      a.channels[ch].logged += size.events;
+  }
+  for (const auto& [key, stream] : timeline.sequences()) {
+    ChannelTally& t = a.channels[stream.channel];
     t.sequenced = true;
-    SeqState& s = seqs[key];
-    if (!s.seen.insert(seq).second) ++t.duplicate;
-    else if (seq < s.highest) ++t.late;
-    s.highest = std::max(s.highest, seq);
-  };
-  RunDecoder dec;
-  dec.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { sequence(channel, m.seq); };
-  dec.on_command = [&](const swarmmsg::command_t& m, int64_t) { sequence(channel, m.seq); };
-  dec.on_affine = [&](const swarmmsg::affine_t& m, int64_t) { sequence(channel + "/" + std::to_string(m.source_id), m.seq); };
-  dec.on_sense = [&](const swarmmsg::drone_sense_t& m, int64_t) { sequence(channel, m.tick); };
-  dec.on_tick = [&](const swarmmsg::sim_tick_t& m, int64_t) { sequence(channel, m.tick); };
-  try {
-    LogReader reader(log_path);
-    LogEvent ev;
-    while (reader.next(ev)) {
-      if (bridge::channelKind(ev.channel).empty()) {
-        ++a.other_messages;
-        continue;
-      }
-      channel = ev.channel;
-      ++a.channels[channel].logged;
-      dec.feed(ev.channel, ev.data.data(), ev.data.size(), ev.log_utime);
-    }
-    a.log_damage = reader.damageReport();
-  } catch (const std::exception& ex) {
-    a.log_error = ex.what();
+    t.duplicate += stream.tracker.counts().duplicate;
+    t.late += stream.tracker.counts().late;
   }
 
   for (auto& [ch, t] : a.channels) {

@@ -12,14 +12,14 @@ namespace {
 
 using bridge::decodeExact;
 
-bool isEnvelope(const uint8_t* data, size_t size) {
+}  // namespace
+
+bool isSignedEnvelope(const uint8_t* data, size_t size) {
   if (size < 8) return false;
   uint64_t hash = 0;
   for (int i = 0; i < 8; ++i) hash = (hash << 8) | data[i];
   return static_cast<int64_t>(hash) == swarmmsg::signed_envelope_t::getHash();
 }
-
-}  // namespace
 
 bool RunDecoder::feed(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
   const std::string kind = bridge::channelKind(channel);
@@ -31,7 +31,7 @@ bool RunDecoder::feed(const std::string& channel, const uint8_t* data, size_t si
   // Signed runs carry each message inside an envelope; a recording is read
   // as trusted, so it is unwrapped without checking the MAC.
   swarmmsg::signed_envelope_t envelope;
-  if (isEnvelope(data, size)) {
+  if (isSignedEnvelope(data, size)) {
     if (!decodeExact(data, size, envelope) ||
         !bridge::payloadCountsFit(channel, envelope.payload.data(), envelope.payload.size())) {
       ++stats_.undecodable;

@@ -31,8 +31,9 @@ struct DecodeStats {
   std::map<std::string, int64_t> per_kind;  // decoded count per channel kind
 };
 
-class RunDecoder {
- public:
+/// What a reader of runs is told, one callback per message kind (any may be
+/// empty); the int64_t is the logger's (or receiver's) wall time [us].
+struct RunHandlers {
   std::function<void(const swarmmsg::run_info_t&, int64_t)> on_run_info;
   // SWARM_SENSE_<id> is split into its state and scan (on_state, on_range);
   // on_sense sees the whole message first.
@@ -46,7 +47,13 @@ class RunDecoder {
   std::function<void(const swarmmsg::agent_status_t&, int64_t)> on_status;
   std::function<void(const swarmmsg::sim_event_t&, int64_t)> on_event;
   std::function<void(const swarmmsg::sim_status_t&, int64_t)> on_sim_status;
+};
 
+/// True when `data` starts with signed_envelope_t's fingerprint (a signed run's message).
+bool isSignedEnvelope(const uint8_t* data, size_t size);
+
+class RunDecoder : public RunHandlers {
+ public:
   /// Decodes one event; `recv_utime` is the logger's (or receiver's) wall time.
   /// Returns true when the event was a known, well-formed swarm message.
   bool feed(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime);

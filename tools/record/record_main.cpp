@@ -17,6 +17,9 @@
 //
 // Its own acknowledgements are not written: they are transport for the
 // barrier, not part of the run.
+//
+// --scans-every N writes the range beams of every N-th tick only
+// (scan_thinning.hpp): a smaller log of the same flight.
 #include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
 
@@ -37,6 +40,7 @@
 #include "swarmmsg/recorder_ack_t.hpp"
 #include "swarmmsg/signed_envelope_t.hpp"
 #include "swarmmsg/sim_tick_t.hpp"
+#include "scan_thinning.hpp"
 #include "tick_decode.hpp"
 
 namespace {
@@ -50,12 +54,17 @@ int doMain(int argc, char** argv) {
   b::ScenarioArgs args;
   std::string out_path;
   bool barrier = false, quiet = false;
+  int64_t scans_every = 1;
   CLI::App app{"swarm-record: writes every message of a run to an LCM log; in lockstep, answers the simulator's "
                "barrier so that the log holds every tick before the next one starts."};
   b::addScenarioOptions(app, args);
   app.add_option("--out", out_path, "the log file to write (LCM log format)")->required();
   app.add_flag("--barrier", barrier, "publish on SWARM_RECORDER what the log holds (the simulator's --recorder-barrier)");
   app.add_flag("-q,--quiet", quiet, "print only problems and the totals");
+  app.add_option("--scans-every", scans_every,
+                 "write the range beams of every N-th tick only (the state and the message count are kept): a "
+                 "smaller log")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
 
   b::installStopHandlers();
@@ -83,6 +92,13 @@ int doMain(int argc, char** argv) {
         ev.channel = channel;
         ev.datalen = static_cast<int32_t>(rbuf.data_size);
         ev.data = rbuf.data;
+        std::optional<std::vector<uint8_t>> thinned;
+        if (scans_every > 1 && b::channelKind(channel) == "SENSE")
+          thinned = swarm::record::thinnedSense(static_cast<const uint8_t*>(rbuf.data), rbuf.data_size, scans_every);
+        if (thinned) {
+          ev.datalen = static_cast<int32_t>(thinned->size());
+          ev.data = thinned->data();
+        }
         if (log->writeEvent(&ev) != 0) {
           ++write_failed;
           return;

@@ -13,7 +13,6 @@ add_library(swarm_render
   gl_program.cpp
   glyph_meshes.cpp
   image.cpp
-  log_scan.cpp
   osmesa_context.cpp
   png_writer.cpp
   progress.cpp

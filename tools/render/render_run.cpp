@@ -33,17 +33,13 @@ std::string fmt(const char* format, double a, double b = 0.0) {
   return buf;
 }
 
-// Messages of tick k arrive up to a couple of ticks after SWARM_TICK k
-// (agents answer the states of k); 3 ticks of slack keeps them.
-constexpr int64_t kAssemblyLagTicks = 3;
-
 std::string whyNothingToDraw(const RunIndex& run, const std::string& log_path) {
   const int64_t events = run.scan.read.events;
   if (run.scan.file_bytes == 0) return log_path + ": the log is empty (0 bytes): nothing to render";
   std::string why = log_path + ": no drone states or agent poses could be read, nothing to render (" +
                     std::to_string(events) + " events: " + std::to_string(run.decode.foreign_channel) +
                     " on channels that are not the swarm's, " +
-                    std::to_string(run.decode.undecodable + run.scan.decoder_throws) +
+                    std::to_string(run.undecodable) +
                     " that do not decode as swarm messages, " + std::to_string(run.decode.decoded) + " decoded";
   if (run.scan.skipped > 0) why += ", " + std::to_string(run.scan.skipped) + " range scans (positions come from states and poses)";
   if (!run.scan.damage.empty()) why += "; damage: " + run.scan.damage;
@@ -237,7 +233,7 @@ bool RunRenderer::drawFrames() {
   bool failed = false;
   int64_t skipped_unseen = 0;
 
-  TickAssembler assembler(kAssemblyLagTicks, [&](const TickSnapshot& tick) {
+  TickAssembler assembler(kFrameLagTicks, [&](const TickSnapshot& tick) {
     if (failed) return;
     builder.advance(tick);
     if (tick.tick % o_.every_ticks != 0) return;
@@ -288,7 +284,8 @@ bool RunRenderer::drawFrames() {
     progress.update(report_.frames_written, fmt("t=%.1f s", tick.t_s));
   });
 
-  logio::RunDecoder decoder;
+  logio::RunTimeline timeline;
+  logio::RunHandlers& decoder = timeline.on;
   decoder.on_state = [&](const swarmmsg::drone_state_t& m, int64_t) { assembler.add(m); };
   decoder.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { assembler.add(m); };
   // Beams are drawn only on the ticks that become frames: keep no others.
@@ -300,7 +297,7 @@ bool RunRenderer::drawFrames() {
   decoder.on_tick = [&](const swarmmsg::sim_tick_t& m, int64_t) { assembler.add(m); };
   const auto t_pass = Clock::now();
   const double draw_before_s = report_.draw_s, png_before_s = report_.png_s;
-  const LogScan scan = scanLog(o_.log_path, decoder, {});
+  const logio::LogPass scan = timeline.read(o_.log_path);
   assembler.finish();
   report_.read_s += secondsSince(t_pass) - (report_.draw_s - draw_before_s) - (report_.png_s - png_before_s);
   progress.finish(std::to_string(report_.frames_written) + " frames");
@@ -313,7 +310,7 @@ bool RunRenderer::drawFrames() {
       warn(why);
   }
   if (assembler.lateMessages() > 0)
-    warn(std::to_string(assembler.lateMessages()) + " messages arrived more than " + std::to_string(kAssemblyLagTicks) +
+    warn(std::to_string(assembler.lateMessages()) + " messages arrived more than " + std::to_string(kFrameLagTicks) +
          " ticks after their tick and were not drawn");
   if (skipped_unseen > 0)
     warn(std::to_string(skipped_unseen) + " frames skipped before the viewed agent(s) first appeared");
@@ -336,8 +333,8 @@ RenderReport RunRenderer::run() {
   if (!run_.scan.damage.empty())
     warn(o_.log_path + " is damaged (" + run_.scan.damage + "): rendering the " +
          std::to_string(run_.scan.read.events) + " events that could be read");
-  if (run_.decode.undecodable + run_.decode.foreign_channel + run_.scan.decoder_throws > 0)
-    note(std::to_string(run_.decode.undecodable + run_.scan.decoder_throws) + " undecodable and " +
+  if (run_.undecodable + run_.decode.foreign_channel > 0)
+    note(std::to_string(run_.undecodable) + " undecodable and " +
          std::to_string(run_.decode.foreign_channel) + " foreign-channel events ignored");
   if (run_.non_finite > 0)
     warn(std::to_string(run_.non_finite) + " states/poses with a NaN or infinite position were ignored");

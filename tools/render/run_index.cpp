@@ -65,7 +65,8 @@ RunIndex indexRun(const std::string& log_path, const std::function<void(double)>
     return TrackSample{tick, static_cast<double>(utime) * 1e-6, Eigen::Vector3f(float(p[0]), float(p[1]), float(p[2]))};
   };
 
-  logio::RunDecoder decoder;
+  logio::RunTimeline timeline;
+  logio::RunHandlers& decoder = timeline.on;
   decoder.on_run_info = [&](const swarmmsg::run_info_t& m, int64_t) {
     if (!index.run_info) index.run_info = m;
   };
@@ -92,8 +93,10 @@ RunIndex indexRun(const std::string& log_path, const std::function<void(double)>
       ++index.collision_events;
   };
   // Scans travel with the states (SWARM_SENSE_<id>), so nothing is skipped.
-  index.scan = scanLog(log_path, decoder, on_progress);
-  index.decode = decoder.stats();
+  index.scan = timeline.read(log_path, on_progress);
+  index.decode = timeline.decodeStats();
+  const logio::GuardStats& g = timeline.guard();
+  index.undecodable = index.decode.undecodable + g.rejected_by_guard + g.decode_exceptions + g.bad_envelopes;
 
   if (index.run_info) {
     const swarmmsg::run_info_t& info = *index.run_info;

@@ -13,8 +13,7 @@
 #include <vector>
 
 #include "render/bounds.hpp"
-#include "render/log_scan.hpp"
-#include "run_decoder.hpp"
+#include "run_timeline.hpp"
 
 namespace swarm::render {
 
@@ -48,8 +47,9 @@ struct AgentTrack {
 };
 
 struct RunIndex {
-  LogScan scan;
+  logio::LogPass scan;
   logio::DecodeStats decode;
+  int64_t undecodable = 0;  // payloads that did not decode: the decoder's and the guard's (run_timeline.hpp)
   std::optional<swarmmsg::run_info_t> run_info;  // the first one in the log
   std::map<int, AgentTrack> agents;              // by id
   std::vector<std::pair<int, int>> edges;        // formation graph (ids), from run_info

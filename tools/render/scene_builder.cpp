@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include "formation_target.hpp"
 #include "render/palette.hpp"
 #include "render/scene_parts.hpp"
 
@@ -71,19 +72,13 @@ void SceneBuilder::advance(const TickSnapshot& tick) {
 
 void SceneBuilder::addTargets(FrameScene& scene) const {
   if (!affine_) return;
-  Eigen::Matrix3d A;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) A(r, c) = affine_->A[r][c];
-  const Eigen::Vector3d b(affine_->b[0], affine_->b[1], affine_->b[2]);
-  const bool planar = affine_->dimension == 2;
+  // The agents' own target (formation_target.hpp); a planar formation flies at the run's altitude.
+  const logio::AffineMap map = logio::affineOf(*affine_, 3);
   const double altitude_m = run_.run_info ? run_.run_info->altitude_m : 0.0;
   std::map<int, Eigen::Vector3f> targets_W;
   for (const auto& [id, track] : run_.agents) {
     if (!track.info.nominal_r) continue;
-    Eigen::Vector3d p = A * *track.info.nominal_r + b;
-    // A planar formation uses only the upper-left 2x2 block: it flies at the run's altitude.
-    if (planar) p.z() = altitude_m;
-    targets_W[id] = p.cast<float>();
+    targets_W[id] = logio::targetPosition(map, *track.info.nominal_r, altitude_m).cast<float>();
   }
   addGraphEdges(run_.edges, targets_W, palette::kTargetEdge, scene);
   for (const auto& [id, p] : targets_W) scene.points.push_back({p, palette::kTarget, 6.0f});

@@ -4,14 +4,11 @@
 # program adds the file and live sources and the command line.
 add_library(swarm_report
   run_description.cpp
-  formation_error.cpp
   series_analysis.cpp
   collision_episodes.cpp
-  status_totals.cpp
   tick_frame.cpp
   message_conversion.cpp
   run_accumulator.cpp
-  event_ingest.cpp
   event_sources.cpp
   metrics_json.cpp
   summary_table.cpp

@@ -6,31 +6,29 @@
 
 #include "bridge/bus.hpp"
 #include "bridge/runtime.hpp"
-#include "log_reader.hpp"
 
 namespace swarm::report {
 
-LogDamage readLogFile(const std::string& path, EventIngest& ingest) {
+LogDamage readLogFile(const std::string& path, logio::RunTimeline& timeline) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw std::runtime_error(path + ": no such file");
   // fopen() accepts a directory and then reads nothing: say what it is instead of "empty log".
   if (!std::filesystem::is_regular_file(status)) throw std::runtime_error(path + ": not a regular file");
-  logio::LogReader reader(path);
-  logio::LogEvent ev;
-  while (reader.next(ev)) ingest.feed(ev.channel, ev.data.data(), ev.data.size(), ev.log_utime);
-  const logio::LogReadStats& s = reader.stats();
-  return LogDamage{s.events, s.bytes, s.corrupt_regions, s.skipped_bytes, s.truncated_tail, reader.damageReport()};
+  const logio::LogPass pass = timeline.read(path);
+  if (!pass.open_error.empty()) throw std::runtime_error(pass.open_error);
+  const logio::LogReadStats& s = pass.read;
+  return LogDamage{s.events, s.bytes, s.corrupt_regions, s.skipped_bytes, s.truncated_tail, pass.damage};
 }
 
-ListenResult listenLive(const ListenOptions& options, EventIngest& ingest, const std::function<void()>& ready) {
+ListenResult listenLive(const ListenOptions& options, logio::RunTimeline& timeline, const std::function<void()>& ready) {
   bridge::Bus bus(options.url);
   ListenResult result;
   int64_t last_rx_ns = bridge::monoNowNs();
   bus.subscribeRaw(".*", [&](const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
     ++result.messages;
     last_rx_ns = bridge::monoNowNs();
-    ingest.feed(channel, static_cast<const uint8_t*>(rbuf.data), rbuf.data_size, rbuf.recv_utime);
+    timeline.feed(channel, static_cast<const uint8_t*>(rbuf.data), rbuf.data_size, rbuf.recv_utime);
   });
   bridge::installStopHandlers();
   if (ready) ready();

@@ -1,6 +1,6 @@
 // Where raw events come from: a log file (read with the damage-tolerant
 // LogReader) or live LCM traffic (through the project's Bus). Both hand every
-// event to the same EventIngest, so a log and its lcm-logplayer replay give
+// event to the same logio::RunTimeline, so a log and its lcm-logplayer replay give
 // the same metrics.
 #pragma once
 
@@ -8,15 +8,15 @@
 #include <functional>
 #include <string>
 
-#include "event_ingest.hpp"
 #include "metrics_json.hpp"
+#include "run_timeline.hpp"
 
 namespace swarm::report {
 
-/// Reads every readable event of `path` into `ingest`. Throws std::runtime_error
+/// Reads every readable event of `path` into `timeline`. Throws std::runtime_error
 /// naming the file when it cannot be opened or is not a regular file.
 /// Returns what the reader saw, including damage (truncated tail, corrupt regions).
-LogDamage readLogFile(const std::string& path, EventIngest& ingest);
+LogDamage readLogFile(const std::string& path, logio::RunTimeline& timeline);
 
 struct ListenOptions {
   std::string url;                 // LCM URL
@@ -35,6 +35,6 @@ struct ListenResult {
 /// bus goes idle, nothing arrives, or SIGINT/SIGTERM (installs the stop handlers).
 /// `ready` is called once subscribed (swarm-report prints its "listening" line there).
 /// Throws std::runtime_error when LCM cannot start on the URL.
-ListenResult listenLive(const ListenOptions& options, EventIngest& ingest, const std::function<void()>& ready);
+ListenResult listenLive(const ListenOptions& options, logio::RunTimeline& timeline, const std::function<void()>& ready);
 
 }  // namespace swarm::report

@@ -38,15 +38,6 @@ RunDescription describeRun(const swarmmsg::run_info_t& m) {
   return d;
 }
 
-AffineMap affineOf(const swarmmsg::affine_t& m, int fallback_dimension) {
-  AffineMap a;
-  a.dimension = (m.dimension == 2 || m.dimension == 3) ? m.dimension : fallback_dimension;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) a.A(r, c) = m.A[r][c];
-  a.b = vec3(m.b);
-  return a;
-}
-
 DroneSample droneSampleOf(const swarmmsg::drone_state_t& m) {
   DroneSample s;
   s.p_W = vec3(m.p_W);
@@ -76,22 +67,6 @@ RangeSample rangeSampleOf(const swarmmsg::range_scan_t& m) {
     if (!(m.range_m[i] >= s.min_range_m)) s.min_range_m = m.range_m[i];
   }
   return s;
-}
-
-AgentCounters countersOf(const swarmmsg::agent_status_t& m) {
-  AgentCounters c;
-  c.ticks = m.ticks;
-  c.deadline_misses = m.deadline_misses;
-  c.msgs_received = m.msgs_received;
-  c.msgs_sent = m.msgs_sent;
-  c.msgs_rejected = m.msgs_rejected;
-  c.msgs_lost = m.msgs_lost;
-  c.msgs_late = m.msgs_late;
-  c.msgs_duplicate = m.msgs_duplicate;
-  c.msgs_publish_failed = m.msgs_publish_failed;
-  c.deadlines_skipped = m.deadlines_skipped;
-  c.barrier_timeouts = m.barrier_timeouts;
-  return c;
 }
 
 SimCounters simCountersOf(const swarmmsg::sim_status_t& m) {

@@ -6,7 +6,7 @@
 #include <type_traits>
 #include <utility>
 
-#include "formation_error.hpp"
+#include "formation_target.hpp"
 #include "run_description.hpp"
 #include "run_metrics.hpp"
 #include "status_totals.hpp"
@@ -30,15 +30,13 @@ std::optional<double> metricsHoldOf(const RunInfo& m);
 /// `metrics_hold_s` when a later version of the type carries that field.
 RunDescription describeRun(const swarmmsg::run_info_t& m);
 
-/// A and b of affine_t; `fallback_dimension` is used when the message's
-/// dimension is neither 2 nor 3.
-AffineMap affineOf(const swarmmsg::affine_t& m, int fallback_dimension);
+using logio::affineOf;
 
 DroneSample droneSampleOf(const swarmmsg::drone_state_t& m);
 PoseSample poseSampleOf(const swarmmsg::agent_pose_t& m);
 /// Shortest STATUS_HIT range and the number of hits.
 RangeSample rangeSampleOf(const swarmmsg::range_scan_t& m);
-AgentCounters countersOf(const swarmmsg::agent_status_t& m);
+using logio::countersOf;
 /// The simulator's health counters (seen = true).
 SimCounters simCountersOf(const swarmmsg::sim_status_t& m);
 

@@ -223,4 +223,17 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   return j;
 }
 
+json logSizeJson(const logio::RunTimeline& timeline) {
+  int64_t total = 0;
+  for (const auto& [ch, s] : timeline.channelSizes()) total += s.bytes;
+  const auto share = [&](int64_t bytes) { return total > 0 ? static_cast<double>(bytes) / static_cast<double>(total) : 0.0; };
+  json kinds = json::object();
+  for (const auto& [kind, s] : timeline.sizesByKind())
+    kinds[kind] = {{"events", s.events}, {"bytes", s.bytes}, {"share", share(s.bytes)}};
+  return {{"total_bytes", total},
+          {"range_scan_bytes", timeline.rangeScanBytes()},
+          {"range_scan_share", share(timeline.rangeScanBytes())},
+          {"by_kind", kinds}};
+}
+
 }  // namespace swarm::report

@@ -59,6 +59,7 @@
 #include <string>
 
 #include "run_decoder.hpp"
+#include "run_timeline.hpp"
 #include "run_metrics.hpp"
 
 namespace swarm::report {
@@ -75,16 +76,15 @@ struct LogDamage {
   std::string report;  // LogReader::damageReport()
 };
 
-/// Extra decode counters of swarm-report's own input guard (payload_guard.hpp).
-struct GuardStats {
-  int64_t rejected_by_guard = 0;  // payloads whose array counts could not fit (never decoded)
-  int64_t decode_exceptions = 0;  // decoder threw on a malformed payload (caught, counted)
-  int64_t unwrapped_envelopes = 0;  // signed_envelope_t payloads read without checking the MAC
-  int64_t bad_envelopes = 0;        // envelopes that did not decode
-};
+using logio::GuardStats;
 
 nlohmann::json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::DecodeStats& decode,
                            const GuardStats& guard, const LogDamage* log);
+
+/// What the log is made of: {total_bytes, range_scan_bytes, by_kind: {KIND:
+/// {events, bytes, share}}} (share of total_bytes; kinds as channelKind, other
+/// channels under their own name).
+nlohmann::json logSizeJson(const logio::RunTimeline& timeline);
 
 /// Per-agent object: id, role, physical, samples, min_clearance_m, min_distance_to_drone_m,
 /// nearest_drone_id, max_tracking_error_m, final_tracking_error_m, path_length_m, max_speed_m_s,

@@ -23,7 +23,9 @@
 #include "event_sources.hpp"
 #include "events_csv.hpp"
 #include "formation_snapshots.hpp"
+#include "gnuplot_runner.hpp"
 #include "metrics_json.hpp"
+#include "report_timing.hpp"
 #include "plot_tracks.hpp"
 #include "report_outputs.hpp"
 #include "run_accumulator.hpp"
@@ -47,6 +49,7 @@ struct Options {
   int csv_every = 0;
   double snapshot_every_s = 0.0;
   bool no_plots = false, no_pdf = false, quiet = false;
+  int plot_jobs = 0;  // 0: usableCpus()
   std::string world;
   double band_m = 0.5;
 };
@@ -77,6 +80,8 @@ int parse(int argc, char** argv, Options& o) {
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   app.add_flag("--no-plots", o.no_plots, "write no plot scripts or images");
   app.add_flag("--no-pdf", o.no_pdf, "PNG only");
+  app.add_option("--plot-jobs", o.plot_jobs, "gnuplot processes at a time (default: the processors usable)")
+      ->check(CLI::PositiveNumber);
   app.add_flag("-q,--quiet", o.quiet, "no summary table on stdout");
   try {
     app.parse(argc, argv);
@@ -96,7 +101,7 @@ std::string defaultOutDir(const Options& o) {
   return dir.empty() ? "." : dir.string();
 }
 
-std::string nothingUsable(const Options& o, const EventIngest& in) {
+std::string nothingUsable(const Options& o, const swarm::logio::RunTimeline& in) {
   const auto& d = in.decodeStats();
   const std::string what = o.listen ? "nothing usable heard on " + o.live.url : o.log + ": nothing usable";
   return what + " (" + std::to_string(in.events()) + " event(s), 0 swarm messages; foreign channels " +
@@ -127,10 +132,9 @@ int doMain(int argc, char** argv) {
   acc_opt.hold_s = o.hold_s;
   acc_opt.tolerance_m = o.tolerance_m;
   acc_opt.avoidance_merge_gap_s = o.avoid_merge_s;
-  swarm::logio::RunDecoder decoder;
+  swarm::logio::RunTimeline ingest;
   RunAccumulator acc(acc_opt);
-  acc.attach(decoder);
-  EventIngest ingest(decoder);
+  acc.attach(ingest.on);
   std::optional<TimeSeriesCsv> series;
   FormationSnapshots snapshots(o.out_dir + "/formation_snapshots.csv", o.snapshot_every_s);
   try {
@@ -146,6 +150,7 @@ int doMain(int argc, char** argv) {
 
   SourceInfo source{o.listen ? "listen" : "file", o.listen ? o.live.url : o.log};
   std::optional<LogDamage> damage;
+  PhaseClock clock;
   try {
     if (o.listen) {
       const ListenResult r = listenLive(o.live, ingest, [&] {
@@ -165,11 +170,15 @@ int doMain(int argc, char** argv) {
 
   const RunMetrics m = acc.finish();
   nlohmann::json j = metricsJson(m, source, ingest.decodeStats(), ingest.guard(), damage ? &*damage : nullptr);
+  j["log_size"] = logSizeJson(ingest);
   const bool usable = ingest.decodeStats().decoded > 0;
+  ReportTiming timing;
+  timing.read_s = clock.lap();  // the one pass: decoding, metrics and the CSV rows written as ticks settle
   try {
     series->close();
     snapshots.close();
     writeEventsCsv(o.out_dir + "/events.csv", m);
+    timing.outputs_s = clock.lap();
     PlotOutcome plots;
     if (!o.no_plots && usable) {
       PlotOptions po;
@@ -180,14 +189,22 @@ int doMain(int argc, char** argv) {
       po.band_half_height_m = o.band_m;
       po.has_snapshots = !snapshots.times().empty();
       po.tracks = &tracks;
+      po.jobs = o.plot_jobs > 0 ? o.plot_jobs : usableCpus();
       plots = writePlots(m, po);
+      timing.plots_s = clock.lap();
+      timing.plot_jobs = po.jobs;
     }
     j["outputs"] = {{"dir", o.out_dir},
                     {"csv_every_ticks", series->everyTicks()},
                     {"images", plots.images},
                     {"notes", plots.notes}};
     writeJsonFile(o.out_dir + "/metrics.json", j);
+    timing.outputs_s += clock.lap();
+    timing.log_bytes = j["log_size"]["total_bytes"].get<int64_t>();
+    // Wall times apart from metrics.json, which must be the same for the same log.
+    writeJsonFile(o.out_dir + "/report_timing.json", timing.toJson());
     for (const std::string& n : plots.notes) std::cerr << "swarm-report: " << n << "\n";
+    std::cerr << "swarm-report: " << timing.line() << "\n";
   } catch (const std::exception& e) {
     std::cerr << "swarm-report: " << e.what() << "\n";
     return kExitOutput;

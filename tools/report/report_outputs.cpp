@@ -94,7 +94,7 @@ PlotOutcome writePlots(const RunMetrics& m, const PlotOptions& o) {
                         ", no images");
     return out;
   }
-  const GnuplotResult r = runGnuplot(gnuplot, plots, names);
+  const GnuplotResult r = runGnuplot(gnuplot, plots, names, o.jobs);
   for (const std::string& n : names) {
     const std::string stem = n.substr(0, n.size() - 3);
     if (std::find(r.failed.begin(), r.failed.end(), n) != r.failed.end()) {

@@ -24,6 +24,7 @@ struct PlotOptions {
   double band_half_height_m = 0.5;          // [m] obstacles this far above/below the flown heights are drawn
   bool has_snapshots = false;               // DIR/formation_snapshots.csv has segments to draw
   const PlotTracks* tracks = nullptr;       // written to plots/tracks.csv for large swarms
+  int jobs = 1;                             // gnuplot processes at a time
 };
 
 struct PlotOutcome {

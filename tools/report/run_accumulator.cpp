@@ -28,11 +28,17 @@ void countSeq(SequenceTracker& t, int64_t seq, std::optional<int64_t> tick, int6
   m.observed_duplicate += d.duplicate;
 }
 
+void stampFrame(TickFrame& f, int64_t tick, int64_t utime) {
+  f.tick = tick;
+  f.utime = utime;
+}
+
 }  // namespace
 
-RunAccumulator::RunAccumulator(AccumulatorOptions options) : opt_(options) {}
+RunAccumulator::RunAccumulator(AccumulatorOptions options)
+    : opt_(options), frames_(options.frame_lag_ticks, &stampFrame) {}
 
-void RunAccumulator::attach(logio::RunDecoder& d) {
+void RunAccumulator::attach(logio::RunHandlers& d) {
   d.on_run_info = [this](const swarmmsg::run_info_t& m, int64_t) { onRunInfo(m); };
   d.on_state = [this](const swarmmsg::drone_state_t& m, int64_t) { onState(m); };
   d.on_pose = [this](const swarmmsg::agent_pose_t& m, int64_t) { onPose(m); };
@@ -102,16 +108,9 @@ bool RunAccumulator::accept(int id, bool finite, int64_t tick, int64_t utime) {
 
 TickFrame* RunAccumulator::frameFor(int64_t tick, int64_t utime) {
   newest_tick_ = std::max(tick, newest_tick_.value_or(tick));
-  if (last_evaluated_tick_ && tick <= *last_evaluated_tick_) {
-    ++m_.ingest.late_messages;
-    return nullptr;
-  }
-  auto [it, inserted] = pending_.try_emplace(tick);
-  if (inserted) {
-    it->second.tick = tick;
-    it->second.utime = utime;
-  }
-  return &it->second;
+  TickFrame* f = frames_.frameFor(tick, utime);
+  if (!f) ++m_.ingest.late_messages;
+  return f;
 }
 
 void RunAccumulator::onState(const swarmmsg::drone_state_t& m) {
@@ -182,16 +181,13 @@ std::optional<AffineMap> RunAccumulator::affineFor(int64_t tick) {
 }
 
 void RunAccumulator::flush(bool all) {
-  while (!pending_.empty()) {
-    const int64_t front = pending_.begin()->first, newest = pending_.rbegin()->first;
-    const bool settled = front + opt_.frame_lag_ticks < newest;
-    const bool ready = all || (run_ ? settled : static_cast<int64_t>(pending_.size()) > opt_.max_pending_ticks);
-    if (!ready) return;
-    TickFrame frame = std::move(pending_.begin()->second);
-    pending_.erase(pending_.begin());
-    last_evaluated_tick_ = frame.tick;
-    evaluate(frame);
-  }
+  // Held back while run_info is unknown (up to max_pending_ticks), so a late joiner still has the formation.
+  frames_.releaseWhile(
+      [&] {
+        return all || (run_ ? frames_.frontSettled()
+                            : static_cast<int64_t>(frames_.pending()) > opt_.max_pending_ticks);
+      },
+      [&](TickFrame&& frame) { evaluate(frame); });
 }
 
 void RunAccumulator::evaluate(TickFrame& frame) {

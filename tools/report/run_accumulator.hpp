@@ -1,7 +1,7 @@
 // RunAccumulator: computes a run's metrics from its typed swarm messages, in
 // whatever order and from whatever source they come (a log file, live LCM,
-// lcm-logplayer). Messages are grouped by control tick; a tick is evaluated
-// once messages `frame_lag_ticks` later have arrived (so an affine_t published
+// lcm-logplayer). Messages are grouped by control tick (logio::TickGrouper); a
+// tick is evaluated once messages more than `frame_lag_ticks` later have arrived (so an affine_t published
 // after the states of its tick still counts), and held back until run_info_t
 // is known (up to `max_pending_ticks`, so a tool joining late still has the
 // formation). Evaluated ticks go to FrameObservers in tick order.
@@ -25,6 +25,7 @@
 #include "series_analysis.hpp"
 #include "status_totals.hpp"
 #include "tick_frame.hpp"
+#include "tick_grouper.hpp"
 
 namespace swarm::report {
 
@@ -46,8 +47,8 @@ class RunAccumulator {
 
   /// Observers are called in the order added; they must outlive the accumulator's use.
   void addObserver(FrameObserver* observer) { observers_.push_back(observer); }
-  /// Points the decoder's callbacks at this accumulator.
-  void attach(logio::RunDecoder& decoder);
+  /// Points the callbacks (a RunTimeline's `on`, or a RunDecoder) at this accumulator.
+  void attach(logio::RunHandlers& handlers);
 
   void onRunInfo(const swarmmsg::run_info_t& m);
   void onState(const swarmmsg::drone_state_t& m);
@@ -110,8 +111,7 @@ class RunAccumulator {
   std::vector<FrameObserver*> observers_;
   bool observers_begun_ = false;
   std::optional<RunDescription> run_;
-  std::map<int64_t, TickFrame> pending_;          // tick -> frame not yet evaluated
-  std::optional<int64_t> last_evaluated_tick_;
+  logio::TickGrouper<TickFrame> frames_;          // ticks not yet evaluated
   std::optional<int64_t> newest_tick_;            // newest tick accepted so far
   double dt_from_ticks_s_ = 0.0;                  // [s] sim_tick_t.dt_control_us, until run_info says
   std::map<int64_t, AffineMap> affines_;          // tick -> parameters (pruned as ticks are evaluated)

@@ -17,6 +17,9 @@
 
 namespace swarm::report {
 
+using logio::AgentCounters;
+using logio::StatusTotals;
+
 struct DroneMetrics {
   int id = 0;
   int8_t role = kRoleUnknown;

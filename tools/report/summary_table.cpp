@@ -26,6 +26,35 @@ std::string cell(const json& v, const char* spec, int width) {
 
 }  // namespace
 
+std::string logSizeLine(const json& size) {
+  const double total = size["total_bytes"].get<double>();
+  std::vector<std::pair<int64_t, std::string>> kinds;  // largest first
+  for (const auto& [kind, s] : size["by_kind"].items()) kinds.emplace_back(s["bytes"].get<int64_t>(), kind);
+  std::sort(kinds.rbegin(), kinds.rend());
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "log size %.1f MB:", total * 1e-6);
+  std::string line = buf;
+  double rest = 0.0;
+  for (size_t i = 0; i < kinds.size(); ++i) {
+    const double share = total > 0 ? 100.0 * static_cast<double>(kinds[i].first) / total : 0.0;
+    if (i >= 4) {
+      rest += share;
+      continue;
+    }
+    std::snprintf(buf, sizeof buf, "%s %s %.1f%%", i ? "," : "", kinds[i].second.c_str(), share);
+    line += buf;
+    if (kinds[i].second == "SENSE" && size["range_scan_bytes"].get<int64_t>() > 0) {
+      std::snprintf(buf, sizeof buf, " (range scans %.1f%%)", 100.0 * size["range_scan_share"].get<double>());
+      line += buf;
+    }
+  }
+  if (kinds.size() > 4) {
+    std::snprintf(buf, sizeof buf, ", other %.1f%%", rest);
+    line += buf;
+  }
+  return line;
+}
+
 void printSummary(std::ostream& out, const json& m) {
   const std::string scenario = m.value("scenario", "");
   out << "swarm-report: " << (scenario.empty() ? "(no run_info)" : scenario) << "  ["
@@ -60,6 +89,7 @@ void printSummary(std::ostream& out, const json& m) {
       << dec["undecodable"];
   if (m.contains("log") && m["log"]["damaged"].get<bool>()) out << "; log damage: " << m["log"]["damage"].get<std::string>();
   out << "\n";
+  if (m.contains("log_size")) out << "  " << logSizeLine(m["log_size"]) << "\n";
 
   if (m["per_drone"].empty()) return;
   out << "   id  role      min clr[m]  min dist[m]  max err[m]  final err[m]  path[m]  vmax[m/s]  misses  lost\n";

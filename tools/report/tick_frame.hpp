@@ -13,10 +13,15 @@
 #include <optional>
 #include <vector>
 
-#include "formation_error.hpp"
+#include "formation_target.hpp"
 #include "run_description.hpp"
 
 namespace swarm::report {
+
+using logio::AffineMap;
+using logio::stackedNorm;
+using logio::targetPosition;
+using logio::trackingError;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -13,16 +13,17 @@ FrameFixture lastFrameOf(const std::string& log_path, int width_px, int height_p
   const Camera top = topDownCamera(f.view_box_W, width_px, height_px);
   SceneBuilder builder(f.run, f.view_box_W.padded(5.0f), SceneOptions{});
   TickSnapshot last;
-  TickAssembler assembler(3, [&](const TickSnapshot& t) {
+  TickAssembler assembler(kFrameLagTicks, [&](const TickSnapshot& t) {
     builder.advance(t);
     last = t;
   });
-  logio::RunDecoder decoder;
+  logio::RunTimeline timeline;
+  logio::RunHandlers& decoder = timeline.on;
   decoder.on_state = [&](const swarmmsg::drone_state_t& m, int64_t) { assembler.add(m); };
   decoder.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { assembler.add(m); };
   decoder.on_range = [&](const swarmmsg::range_scan_t& m, int64_t) { assembler.add(m); };
   decoder.on_affine = [&](const swarmmsg::affine_t& m, int64_t) { assembler.add(m); };
-  scanLog(log_path, decoder, {});
+  timeline.read(log_path);
   assembler.finish();
   f.scene = builder.frame(last, top, std::nullopt);
   f.t_s = last.t_s;

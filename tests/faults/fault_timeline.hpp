@@ -3,6 +3,7 @@
 // agent reported, who published the affine parameters, which commands went
 // out. Times are the logger's wall-clock receive times [us] (one observer,
 // one clock for every process), and simulated ticks where a message has one.
+// Read through logio::RunTimeline, as every tool reads runs.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +47,7 @@ struct AffineStamp {
   int source_id = 0;
 };
 
-struct RunTimeline {
+struct FaultTimeline {
   std::map<int, std::vector<Stamp>> poses;     // agent id -> SWARM_POSE_<id>
   std::map<int, std::vector<Stamp>> commands;  // drone id -> SWARM_CMD_<id>
   std::vector<AffineStamp> affines;
@@ -59,7 +60,7 @@ struct RunTimeline {
   std::vector<std::pair<int, int>> edges;  // from run_info_t (1-based ids)
   std::map<int, int8_t> roles;             // configured agent_pose_t.ROLE_* per id
 
-  static RunTimeline read(const std::string& log_path);
+  static FaultTimeline read(const std::string& log_path);
 
   /// First status of `agent` after `after_log_utime` that satisfies `pred`.
   std::optional<StatusStamp> firstStatus(int agent, int64_t after_log_utime,

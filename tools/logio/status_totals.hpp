@@ -8,7 +8,9 @@
 #include <map>
 #include <utility>
 
-namespace swarm::report {
+#include "swarmmsg/agent_status_t.hpp"
+
+namespace swarm::logio {
 
 struct AgentCounters {
   int64_t ticks = 0;
@@ -24,6 +26,9 @@ struct AgentCounters {
   int64_t barrier_timeouts = 0;
   AgentCounters& operator+=(const AgentCounters& o);
 };
+
+/// The counters of one agent_status_t.
+AgentCounters countersOf(const swarmmsg::agent_status_t& m);
 
 class StatusTotals {
  public:
@@ -46,4 +51,4 @@ class StatusTotals {
   std::map<std::pair<int, int32_t>, Last> last_;  // (agent, pid) -> latest
 };
 
-}  // namespace swarm::report
+}  // namespace swarm::logio

@@ -1,16 +1,17 @@
-#include "run_timeline.hpp"
+#include "fault_timeline.hpp"
 
 #include <climits>
 #include <sstream>
+#include <stdexcept>
 
-#include "log_reader.hpp"
-#include "run_decoder.hpp"
+#include "run_timeline.hpp"
 
 namespace swarm::faulttest {
 
-RunTimeline RunTimeline::read(const std::string& log_path) {
-  RunTimeline tl;
-  logio::RunDecoder dec;
+FaultTimeline FaultTimeline::read(const std::string& log_path) {
+  FaultTimeline tl;
+  logio::RunTimeline timeline;
+  logio::RunHandlers& dec = timeline.on;
   const auto sim = [&tl](int64_t t) { tl.last_sim_log_utime = std::max(tl.last_sim_log_utime, t); };
   dec.on_run_info = [&](const swarmmsg::run_info_t& m, int64_t t) {
     if (m.dt_control_s > 0) tl.dt_s = m.dt_control_s;
@@ -41,20 +42,19 @@ RunTimeline RunTimeline::read(const std::string& log_path) {
   };
   dec.on_affine = [&](const swarmmsg::affine_t& m, int64_t t) { tl.affines.push_back(AffineStamp{t, m.tick, m.source_id}); };
   dec.on_status = [&](const swarmmsg::agent_status_t& m, int64_t t) { tl.statuses.push_back(StatusStamp{t, m}); };
-  logio::LogReader reader(log_path);
-  logio::LogEvent ev;
-  while (reader.next(ev)) dec.feed(ev.channel, ev.data.data(), ev.data.size(), ev.log_utime);
+  const logio::LogPass pass = timeline.read(log_path);
+  if (!pass.open_error.empty()) throw std::runtime_error(pass.open_error);
   return tl;
 }
 
-std::optional<StatusStamp> RunTimeline::firstStatus(int agent, int64_t after_log_utime,
+std::optional<StatusStamp> FaultTimeline::firstStatus(int agent, int64_t after_log_utime,
                                                     const std::function<bool(const swarmmsg::agent_status_t&)>& pred) const {
   for (const StatusStamp& s : statuses)
     if (s.msg.agent_id == agent && s.log_utime > after_log_utime && pred(s.msg)) return s;
   return std::nullopt;
 }
 
-std::vector<EventStamp> RunTimeline::eventsOf(int8_t kind, int drone) const {
+std::vector<EventStamp> FaultTimeline::eventsOf(int8_t kind, int drone) const {
   std::vector<EventStamp> out;
   for (const EventStamp& e : events)
     if (e.msg.kind == kind && (drone == 0 || e.msg.drone_id == drone)) out.push_back(e);
@@ -69,7 +69,7 @@ bool restarted(const Stamp& prev, const Stamp& next) {
 }
 }  // namespace
 
-int64_t RunTimeline::restartTick(int agent) const {
+int64_t FaultTimeline::restartTick(int agent) const {
   auto it = poses.find(agent);
   if (it == poses.end()) return -1;
   const std::vector<Stamp>& p = it->second;
@@ -78,7 +78,7 @@ int64_t RunTimeline::restartTick(int agent) const {
   return -1;
 }
 
-std::optional<Stamp> RunTimeline::lastPoseBeforeRestart(int agent) const {
+std::optional<Stamp> FaultTimeline::lastPoseBeforeRestart(int agent) const {
   auto it = poses.find(agent);
   if (it == poses.end() || it->second.empty()) return std::nullopt;
   const std::vector<Stamp>& p = it->second;
@@ -91,7 +91,7 @@ std::optional<Stamp> RunTimeline::lastPoseBeforeRestart(int agent) const {
 
 namespace swarm::faulttest {
 
-int64_t RunTimeline::firstModeAt(int drone, int8_t mode, int64_t from_tick) const {
+int64_t FaultTimeline::firstModeAt(int drone, int8_t mode, int64_t from_tick) const {
   auto it = modes.find(drone);
   if (it == modes.end()) return -1;
   const std::vector<ModeChange>& v = it->second;
@@ -102,7 +102,7 @@ int64_t RunTimeline::firstModeAt(int drone, int8_t mode, int64_t from_tick) cons
   return -1;
 }
 
-std::vector<int> RunTimeline::followersNextTo(int agent) const {
+std::vector<int> FaultTimeline::followersNextTo(int agent) const {
   std::vector<int> out;
   for (const auto& [a, b] : edges) {
     const int other = a == agent ? b : (b == agent ? a : 0);
@@ -112,7 +112,7 @@ std::vector<int> RunTimeline::followersNextTo(int agent) const {
   return out;
 }
 
-std::optional<StatusStamp> RunTimeline::staleReport(int agent, int neighbour, int64_t after_log_utime) const {
+std::optional<StatusStamp> FaultTimeline::staleReport(int agent, int neighbour, int64_t after_log_utime) const {
   // The agent writes "stale neighbours: 4,6 (were none) at tick 812".
   const std::string key = "stale neighbours: ";
   return firstStatus(agent, after_log_utime, [&](const swarmmsg::agent_status_t& s) {

@@ -1,6 +1,6 @@
 #include "status_totals.hpp"
 
-namespace swarm::report {
+namespace swarm::logio {
 
 AgentCounters& AgentCounters::operator+=(const AgentCounters& o) {
   ticks += o.ticks;
@@ -15,6 +15,22 @@ AgentCounters& AgentCounters::operator+=(const AgentCounters& o) {
   deadlines_skipped += o.deadlines_skipped;
   barrier_timeouts += o.barrier_timeouts;
   return *this;
+}
+
+AgentCounters countersOf(const swarmmsg::agent_status_t& m) {
+  AgentCounters c;
+  c.ticks = m.ticks;
+  c.deadline_misses = m.deadline_misses;
+  c.msgs_received = m.msgs_received;
+  c.msgs_sent = m.msgs_sent;
+  c.msgs_rejected = m.msgs_rejected;
+  c.msgs_lost = m.msgs_lost;
+  c.msgs_late = m.msgs_late;
+  c.msgs_duplicate = m.msgs_duplicate;
+  c.msgs_publish_failed = m.msgs_publish_failed;
+  c.deadlines_skipped = m.deadlines_skipped;
+  c.barrier_timeouts = m.barrier_timeouts;
+  return c;
 }
 
 void StatusTotals::add(int agent_id, int32_t pid, int64_t utime, const AgentCounters& counters) {
@@ -45,4 +61,4 @@ AgentCounters StatusTotals::total() const {
   return sum;
 }
 
-}  // namespace swarm::report
+}  // namespace swarm::logio

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "bridge/channels.hpp"
-#include "event_ingest.hpp"
+#include "run_timeline.hpp"
 #include "bridge/payload_guard.hpp"
 #include "swarmmsg/drone_sense_t.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
@@ -13,7 +13,6 @@
 #include "swarmmsg/run_info_t.hpp"
 #include "swarmmsg/signed_envelope_t.hpp"
 
-using namespace swarm::report;
 using swarm::bridge::payloadCountsFit;
 
 namespace {
@@ -92,10 +91,9 @@ TEST(PayloadGuard, IngestCountsAndSurvivesGarbageRunInfo) {
   const size_t state_size = static_cast<size_t>(swarmmsg::drone_state_t{}.getEncodedSize()) - 8;
   const size_t num_beams_at = 8 + 8 + 8 + 4 + state_size + 8 + 8 + 4 + 24 + 4;
   negative[num_beams_at] = negative[num_beams_at + 1] = 0xff;
-  swarm::logio::RunDecoder decoder;
+  swarm::logio::RunTimeline ingest;
   int delivered = 0;
-  decoder.on_run_info = [&](const swarmmsg::run_info_t&, int64_t) { ++delivered; };
-  EventIngest ingest(decoder);
+  ingest.on.on_run_info = [&](const swarmmsg::run_info_t&, int64_t) { ++delivered; };
   EXPECT_FALSE(ingest.feed(swarm::bridge::kRunInfoChannel, huge.data(), huge.size(), 0));
   EXPECT_FALSE(ingest.feed(swarm::bridge::kRunInfoChannel, empty_string.data(), empty_string.size(), 0));
   EXPECT_FALSE(ingest.feed("SWARM_SENSE_1", negative.data(), negative.size(), 0));
@@ -104,11 +102,11 @@ TEST(PayloadGuard, IngestCountsAndSurvivesGarbageRunInfo) {
   EXPECT_EQ(ingest.guard().rejected_by_guard, 2);
   // The decoder itself catches the length_error and counts it as undecodable.
   EXPECT_EQ(ingest.guard().decode_exceptions, 0);
-  EXPECT_EQ(decoder.stats().undecodable, 1);
+  EXPECT_EQ(ingest.decodeStats().undecodable, 1);
   EXPECT_EQ(delivered, 1);
 }
 
-TEST(EventIngest, SignedEnvelopesAreUnwrapped) {
+TEST(RunTimelineIngest, SignedEnvelopesAreUnwrapped) {
   swarmmsg::agent_pose_t pose{};
   pose.agent_id = 3;
   pose.tick = 7;
@@ -118,10 +116,9 @@ TEST(EventIngest, SignedEnvelopesAreUnwrapped) {
   env.payload_size = static_cast<int32_t>(inner.size());
   env.payload = inner;
   const auto bytes = encode(env);
-  swarm::logio::RunDecoder decoder;
+  swarm::logio::RunTimeline ingest;
   int64_t tick = -1;
-  decoder.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { tick = m.tick; };
-  EventIngest ingest(decoder);
+  ingest.on.on_pose = [&](const swarmmsg::agent_pose_t& m, int64_t) { tick = m.tick; };
   EXPECT_TRUE(ingest.feed("SWARM_POSE_3", bytes.data(), bytes.size(), 0));
   EXPECT_EQ(tick, 7);
   EXPECT_EQ(ingest.guard().unwrapped_envelopes, 1);
