@@ -5,6 +5,7 @@
 
 #include "bridge/channels.hpp"
 #include "log_reader.hpp"
+#include "render/synth/run_messages.hpp"
 #include "swarmmsg/affine_t.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
 #include "swarmmsg/agent_status_t.hpp"
@@ -22,6 +23,7 @@ namespace {
 constexpr int64_t kWall0 = 1700000000000000;  // [us] a plausible wall clock
 constexpr int64_t kDtUs = 10000;
 constexpr double kAltitude = 1.0;
+const Eigen::Vector3d kVelocity(1.0, 0.0, 0.0);  // [m/s] of every agent and of the target
 
 struct Agent {
   int id;
@@ -43,10 +45,8 @@ class Out {
   explicit Out(std::vector<SyntheticMessage>& v) : v_(v) {}
   template <class Msg>
   void put(int64_t tick, const std::string& channel, const Msg& m) {
-    std::vector<uint8_t> bytes(static_cast<size_t>(m.getEncodedSize()));
-    m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
     // Messages of one tick spread over its 10 ms, in publication order.
-    v_.push_back(SyntheticMessage{kWall0 + tick * kDtUs + (n_++ % 100) * 20, channel, std::move(bytes)});
+    v_.push_back(SyntheticMessage{kWall0 + tick * kDtUs + (n_++ % 100) * 20, channel, synth::encoded(m)});
   }
   void nextTick() { n_ = 0; }
 
@@ -89,6 +89,12 @@ std::array<double, 2> offset(int id, int64_t k) {
   return {0.0, 0.0};
 }
 
+// Where agent `a` is at tick k: its target (b = (t, 0)) plus the scripted offset.
+Eigen::Vector3d positionOf(const Agent& a, int64_t k) {
+  const auto d = offset(a.id, k);
+  return Eigen::Vector3d(a.rx + static_cast<double>(k) * 0.01 + d[0], a.ry + d[1], kAltitude);
+}
+
 bool avoiding(int id, int64_t k) { return id == 5 && k >= 600 && k <= 800 && k != 700; }
 
 float clearance(int id, int64_t k) {
@@ -125,68 +131,23 @@ std::vector<SyntheticMessage> syntheticRun(const SyntheticOptions& opt) {
     auto states = [&] {
       for (const Agent& a : kAgents) {
         if (!physical(a) || (a.id == 6 && k == opt.skip_state_tick)) continue;
-        const auto d = offset(a.id, k);
-        swarmmsg::drone_state_t s{};
-        s.utime = utime;
-        s.tick = k;
-        s.drone_id = a.id;
-        s.p_W[0] = a.rx + t + d[0];
-        s.p_W[1] = a.ry + d[1];
-        s.p_W[2] = kAltitude;
-        s.v_W[0] = 1.0;
-        s.q_WB[0] = 1.0;
-        s.clearance_m = clearance(a.id, k);
-        s.mode = swarmmsg::drone_state_t::MODE_FLYING;
+        swarmmsg::drone_state_t s = synth::flyingState(k, utime, a.id, positionOf(a, k), kVelocity, clearance(a.id, k));
         s.collided = (a.id == 5 && k >= 700 && k <= 702) || ((a.id == 6 || a.id == 7) && k == 1200);
-        s.last_cmd_seq = k - 1;
-        s.last_cmd_tick = k - 1;
-
-        swarmmsg::range_scan_t r{};
-        r.utime = utime;
-        r.tick = k;
-        r.drone_id = a.id;
-        r.max_range_m = 2.0f;
-        r.num_beams = 4;
+        swarmmsg::range_scan_t r = synth::emptyScan(s, 2.0f);
         for (int b = 0; b < 4; ++b) {
           const bool hit = avoiding(a.id, k) && b == 1;
-          r.dir_W.push_back({b == 0 ? 1.0f : 0.0f, b == 1 ? -1.0f : 0.0f, 0.0f});
-          r.range_m.push_back(hit ? 1.5f : 2.0f);
-          r.status.push_back(hit ? swarmmsg::range_scan_t::STATUS_HIT : swarmmsg::range_scan_t::STATUS_NO_RETURN);
-          r.hit_W.push_back({0.0f, 0.0f, 0.0f});
+          synth::addBeam(r, Eigen::Vector3f(b == 0 ? 1.0f : 0.0f, b == 1 ? -1.0f : 0.0f, 0.0f), hit ? 1.5f : 2.0f,
+                         hit ? swarmmsg::range_scan_t::STATUS_HIT : swarmmsg::range_scan_t::STATUS_NO_RETURN,
+                         Eigen::Vector3f::Zero());
         }
-        r.detect_range_m = 3.0f;
-        r.num_nearby = 0;
-        swarmmsg::drone_sense_t sense{};
-        sense.utime = utime;
-        sense.tick = k;
-        sense.drone_id = a.id;
-        sense.state = s;
-        sense.scan = r;
-        out.put(k, bridge::senseChannel(a.id), sense);
+        out.put(k, bridge::senseChannel(a.id), synth::senseOf(s, r));
       }
-      swarmmsg::sim_tick_t tk{};
-      tk.utime = utime;
-      tk.tick = k;
-      tk.wall_utime = kWall0 + utime;
-      tk.dt_control_us = 10000;
-      tk.lockstep = 1;
-      tk.running = k + 1 < ticks;
-      out.put(k, bridge::kTickChannel, tk);
+      out.put(k, bridge::kTickChannel, synth::lockstepTick(k, utime, kWall0 + utime, 10000, k + 1 < ticks));
     };
     auto poses = [&] {
       for (const Agent& a : kAgents) {
-        const auto d = offset(a.id, k);
-        swarmmsg::agent_pose_t p{};
-        p.utime = utime;
-        p.tick = k;
-        p.seq = k;
-        p.agent_id = a.id;
-        p.role = a.role;
-        p.flags = swarmmsg::agent_pose_t::FLAG_AIRBORNE | (avoiding(a.id, k) ? swarmmsg::agent_pose_t::FLAG_AVOIDING : 0);
-        p.p_W[0] = a.rx + t + d[0];
-        p.p_W[1] = a.ry + d[1];
-        p.p_W[2] = kAltitude;
-        p.v_W[0] = 1.0;
+        swarmmsg::agent_pose_t p = synth::airbornePose(k, utime, a.id, a.role, positionOf(a, k), kVelocity);
+        if (avoiding(a.id, k)) p.flags |= swarmmsg::agent_pose_t::FLAG_AVOIDING;
         p.a_W[0] = 0.1 * a.id;
         p.a_W[1] = avoiding(a.id, k) ? 1.0 : 0.0;
         out.put(k, bridge::poseChannel(a.id), p);
@@ -200,16 +161,7 @@ std::vector<SyntheticMessage> syntheticRun(const SyntheticOptions& opt) {
       poses();
     }
 
-    swarmmsg::affine_t af{};
-    af.utime = utime;
-    af.tick = k;
-    af.seq = k;
-    af.source_id = 1;
-    af.dimension = 2;
-    for (int i = 0; i < 3; ++i) af.A[i][i] = 1.0;
-    af.b[0] = t;
-    af.b_dot[0] = 1.0;
-    out.put(k, bridge::kAffineChannel, af);
+    out.put(k, bridge::kAffineChannel, synth::identityAffine(k, utime, 1, 2, Eigen::Vector3d(t, 0, 0), kVelocity));
 
     if (k % 10 == 0)
       for (const Agent& a : kAgents) {

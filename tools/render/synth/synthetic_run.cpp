@@ -5,6 +5,7 @@
 
 #include "bridge/channels.hpp"
 #include "log_reader.hpp"
+#include "render/synth/run_messages.hpp"
 #include "swarmmsg/affine_t.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
 #include "swarmmsg/drone_sense_t.hpp"
@@ -14,19 +15,13 @@
 #include "swarmmsg/sim_tick_t.hpp"
 
 namespace swarm::render::synth {
+using namespace swarm::synth;
 namespace {
 
 template <class Msg>
 void put(logio::LogWriter& w, int64_t utime, const std::string& channel, const Msg& msg) {
-  std::vector<uint8_t> buf(static_cast<size_t>(msg.getEncodedSize()));
-  msg.encode(buf.data(), 0, static_cast<int>(buf.size()));
+  const std::vector<uint8_t> buf = encoded(msg);
   w.write(utime, channel, buf.data(), buf.size());
-}
-
-void copy3(double* dst, const Eigen::Vector3d& v) {
-  dst[0] = v.x();
-  dst[1] = v.y();
-  dst[2] = v.z();
 }
 
 }  // namespace
@@ -88,76 +83,25 @@ void writeSyntheticRun(const std::string& log_path, const SyntheticRun& run) {
     for (const SyntheticAgent& a : run.agents) {
       if (a.role == swarmmsg::agent_pose_t::ROLE_VIRTUAL) continue;
       const Eigen::Vector3d p = positionAt(run, a, k);
-      swarmmsg::drone_state_t s{};
-      s.utime = utime;
-      s.tick = k;
-      s.drone_id = a.id;
-      copy3(s.p_W, p);
-      copy3(s.v_W, run.velocity_W);
-      s.q_WB[0] = 1.0;
-      s.clearance_m = 10.0f;
-      s.mode = swarmmsg::drone_state_t::MODE_FLYING;
-      s.last_cmd_seq = k - 1;
-      s.last_cmd_tick = k - 1;
-      swarmmsg::range_scan_t r{};
-      r.utime = utime;
-      r.tick = k;
-      r.drone_id = a.id;
-      copy3(r.origin_W, p);
-      r.max_range_m = 2.0f;
-      r.num_beams = static_cast<int16_t>(std::max(0, run.beams));
-      for (int b = 0; b < r.num_beams; ++b) {
+      const swarmmsg::drone_state_t s = flyingState(k, utime, a.id, p, run.velocity_W, 10.0f);
+      swarmmsg::range_scan_t r = emptyScan(s, 2.0f);
+      for (int b = 0; b < run.beams; ++b) {
         const double yaw = 2.0 * M_PI * b / run.beams;
         const Eigen::Vector3d d(std::cos(yaw), std::sin(yaw), 0.0);
         const bool hit = b % 2 == 0;
         const double range = hit ? run.beam_hit_m : r.max_range_m;
-        const Eigen::Vector3d h = p + range * d;
-        r.dir_W.push_back({float(d.x()), float(d.y()), float(d.z())});
-        r.range_m.push_back(float(range));
-        r.status.push_back(hit ? swarmmsg::range_scan_t::STATUS_HIT : swarmmsg::range_scan_t::STATUS_NO_RETURN);
-        r.hit_W.push_back({float(h.x()), float(h.y()), float(h.z())});
+        addBeam(r, d.cast<float>(), float(range),
+                hit ? swarmmsg::range_scan_t::STATUS_HIT : swarmmsg::range_scan_t::STATUS_NO_RETURN,
+                (p + range * d).cast<float>());
       }
-      r.detect_range_m = 3.0f;
-      r.num_nearby = 0;
-      swarmmsg::drone_sense_t sense{};
-      sense.utime = utime;
-      sense.tick = k;
-      sense.drone_id = a.id;
-      sense.state = s;
-      sense.scan = r;
-      put(w, wall, bridge::senseChannel(a.id), sense);
+      put(w, wall, bridge::senseChannel(a.id), senseOf(s, r));
     }
-    swarmmsg::sim_tick_t t{};
-    t.utime = utime;
-    t.tick = k;
-    t.wall_utime = wall;
-    t.dt_control_us = static_cast<int32_t>(dt_us);
-    t.lockstep = 1;
-    t.running = k + 1 < run.ticks ? 1 : 0;
-    put(w, wall, bridge::kTickChannel, t);
-    for (const SyntheticAgent& a : run.agents) {
-      swarmmsg::agent_pose_t pose{};
-      pose.utime = utime;
-      pose.tick = k;
-      pose.seq = k;
-      pose.agent_id = a.id;
-      pose.role = a.role;
-      pose.flags = swarmmsg::agent_pose_t::FLAG_AIRBORNE;
-      copy3(pose.p_W, positionAt(run, a, k));
-      copy3(pose.v_W, run.velocity_W);
-      put(w, wall + 300, bridge::poseChannel(a.id), pose);
-    }
-    swarmmsg::affine_t af{};
-    af.utime = utime;
-    af.tick = k;
-    af.seq = k;
-    af.source_id = run.agents.empty() ? 1 : run.agents.front().id;
-    af.dimension = 3;
-    for (int i = 0; i < 3; ++i) af.A[i][i] = 1.0;
+    put(w, wall, bridge::kTickChannel, lockstepTick(k, utime, wall, static_cast<int32_t>(dt_us), k + 1 < run.ticks));
+    for (const SyntheticAgent& a : run.agents)
+      put(w, wall + 300, bridge::poseChannel(a.id), airbornePose(k, utime, a.id, a.role, positionAt(run, a, k), run.velocity_W));
     const Eigen::Vector3d b = run.b0_W + run.velocity_W * (static_cast<double>(k) * run.dt_s) + run.target_offset_W;
-    copy3(af.b, b);
-    copy3(af.b_dot, run.velocity_W);
-    put(w, wall + 300, bridge::kAffineChannel, af);
+    put(w, wall + 300, bridge::kAffineChannel,
+        identityAffine(k, utime, run.agents.empty() ? 1 : run.agents.front().id, 3, b, run.velocity_W));
   }
 }
 
