@@ -13,3 +13,5 @@ swarm_add_gtest(NAME world_test
 # The shipped worlds are loaded and checked by shipped_worlds_test.cpp.
 target_compile_definitions(world_test PRIVATE
   SWARM_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/worlds")
+# swarm-world --export-boxes: the boxes swarm-view draws for the run's world.bt.
+swarm_add_gtest(NAME world_boxes_test SOURCES world_boxes_test.cpp LIBS swarm_world_boxes swarm_world nlohmann_json::nlohmann_json)
