@@ -86,17 +86,15 @@ def _quat(q):
     return {"w": float(q[0]), "x": float(q[1]), "y": float(q[2]), "z": float(q[3])}
 
 
-def formation_error(run, tick):
-    """(stacked error [m], {follower id: error [m]}) at `tick`, or None without
-    the parameters or a follower's pose of that tick (formation_target.py)."""
-    a = run.affine.get(tick)
-    if a is None:
+def _formation_error(info, affine, poses):
+    """(stacked error [m], {follower id: error [m]}), or None without the
+    parameters or a follower's pose (formation_target.py)."""
+    if affine is None:
         return None
-    return formation_target.formation_error(run.info, a, {i: p.p_W for i, p in run.poses.get(tick, {}).items()})
+    return formation_target.formation_error(info, affine, {i: p.p_W for i, p in poses.items()})
 
 
-def _scene(run, tick, utime, poses):
-    info = run.info
+def _scene(info, utime, poses):
     radius = dict(zip(info.agent_id, info.body_radius_m))
     roles = dict(zip(info.agent_id, info.role))
     entities = []
@@ -113,6 +111,34 @@ def _scene(run, tick, utime, poses):
                                 "thickness": 0.03, "scale_invariant": False, "points": points,
                                 "color": {"r": 0.6, "g": 0.6, "b": 0.6, "a": 1.0}}]})  # 2: LINE_LIST
     return {"entities": entities}
+
+
+def topics(info):
+    """[(topic, schema), ...]: every topic tick_messages writes for the run."""
+    return [(f"/agent_{i}/pose", fs.POSE_IN_FRAME) for i in info.agent_id] + [
+        ("/tf", fs.FRAME_TRANSFORMS), ("/scene", fs.SCENE_UPDATE), ("/formation_error", fs.FORMATION_ERROR)]
+
+
+def tick_messages(info, tick, utime, poses, q_WB, affine):
+    """[(topic, schema, message), ...] of one tick (the module's topics) from
+    the run's description, the agents' poses {id: agent_pose_t}, the drones'
+    attitudes {id: (w, x, y, z)} and the affine parameters (or None). Shared
+    by the MCAP export and the live Foxglove bridge (swarm-view --foxglove)."""
+    stamp, out, transforms = _time(utime), [], []
+    for i, pose in sorted(poses.items()):
+        q = q_WB.get(i, (1.0, 0.0, 0.0, 0.0))
+        transforms.append({"timestamp": stamp, "parent_frame_id": "world", "child_frame_id": f"agent_{i}",
+                           "translation": _vec(pose.p_W), "rotation": _quat(q)})
+        out.append((f"/agent_{i}/pose", fs.POSE_IN_FRAME,
+                    {"timestamp": stamp, "frame_id": "world", "pose": {"position": _vec(pose.p_W), "orientation": _quat(q)}}))
+    if transforms:
+        out.append(("/tf", fs.FRAME_TRANSFORMS, {"transforms": transforms}))
+        out.append(("/scene", fs.SCENE_UPDATE, _scene(info, utime, poses)))
+    err = _formation_error(info, affine, poses)
+    if err is not None:
+        out.append(("/formation_error", fs.FORMATION_ERROR,
+                    {"timestamp": stamp, "tick": tick, "error_m": err[0], "follower_error_m": err[1]}))
+    return out
 
 
 def export(log_path, mcap_path):
@@ -136,22 +162,9 @@ def export(log_path, mcap_path):
             counts[topic] = counts.get(topic, 0) + 1
 
         for tick in sorted(run.ticks):
-            utime, poses = run.ticks[tick], run.poses.get(tick, {})
-            t_ns, stamp = utime * 1000, _time(utime)
-            attitudes = run.q_WB.get(tick, {})
-            transforms = []
-            for i, pose in sorted(poses.items()):
-                q = attitudes.get(i, (1.0, 0.0, 0.0, 0.0))
-                transforms.append({"timestamp": stamp, "parent_frame_id": "world", "child_frame_id": f"agent_{i}",
-                                   "translation": _vec(pose.p_W), "rotation": _quat(q)})
-                put(f"/agent_{i}/pose", fs.POSE_IN_FRAME, t_ns,
-                    {"timestamp": stamp, "frame_id": "world", "pose": {"position": _vec(pose.p_W), "orientation": _quat(q)}})
-            if transforms:
-                put("/tf", fs.FRAME_TRANSFORMS, t_ns, {"transforms": transforms})
-                put("/scene", fs.SCENE_UPDATE, t_ns, _scene(run, tick, utime, poses))
-            err = formation_error(run, tick)
-            if err is not None:
-                put("/formation_error", fs.FORMATION_ERROR, t_ns,
-                    {"timestamp": stamp, "tick": tick, "error_m": err[0], "follower_error_m": err[1]})
+            messages = tick_messages(run.info, tick, run.ticks[tick], run.poses.get(tick, {}),
+                                     run.q_WB.get(tick, {}), run.affine.get(tick))
+            for topic, schema, message in messages:
+                put(topic, schema, run.ticks[tick] * 1000, message)
         w.finish()
     return counts

@@ -15,6 +15,10 @@ swarm_add_python_test(python_follower_flight python_follower_flight_test.py 300)
 swarm_add_python_test(python_follower_signal python_follower_signal_test.py 200)
 swarm_add_python_test(swarm_export_mcap swarm_export_test.py 200)
 swarm_add_python_test(swarm_view_browser swarm_view_browser_test.py 180)
+# The run's OctoMap, range hits and a failsafe drone on the page (a forest only the .bt holds).
+swarm_add_python_test(swarm_view_world swarm_view_world_test.py 120)
+# swarm-view --foxglove: the live run on foxglove-sdk's WebSocket server, read by a foxglove.websocket.v1 client.
+swarm_add_python_test(swarm_view_foxglove swarm_view_foxglove_test.py 120)
 # tools/swarm-spy (lcm-spy, Java) on Xvfb: needs the types jar (a JDK at configure time).
 if(TARGET swarm_lcmtypes_jar)
   swarm_add_python_test(swarm_spy swarm_spy_test.py 120)

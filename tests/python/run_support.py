@@ -4,6 +4,7 @@ import argparse
 import json
 import os
 import shutil
+import signal
 import subprocess
 import sys
 
@@ -33,6 +34,18 @@ def args():
     shutil.rmtree(a.out, ignore_errors=True)
     os.makedirs(a.out)
     return a
+
+
+def stop_process(proc, what, sig=signal.SIGTERM):
+    """Sends `sig` to `proc`, waits up to 10 s (then kills it) and checks that it exited 0."""
+    proc.send_signal(sig)
+    try:
+        rc = proc.wait(timeout=10)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        proc.wait()
+        rc = "none (killed after 10 s)"
+    check(rc == 0, f"{what} exit {rc} on {signal.Signals(sig).name}")
 
 
 def follower_cmd(a):

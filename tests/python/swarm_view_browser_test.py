@@ -21,7 +21,7 @@ import numpy as np
 from PIL import Image
 
 from headless_chromium import Page
-from run_support import args, check, finish, processes_running
+from run_support import args, check, finish, processes_running, stop_process
 from swarm.log_frames import read_log
 
 a = args()
@@ -44,18 +44,10 @@ def start_view(*extra):
     view = subprocess.Popen([f"{a.bin}/swarm-view", "--port", str(PORT), *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=a.src)
     line = view.stdout.readline()
+    if line.startswith("swarm-view: obstacles: "):  # a log's world is read before the server starts
+        line = view.stdout.readline()
     check(line.startswith(f"swarm-view: http://127.0.0.1:{PORT}/"), f"swarm-view listening: {line.strip()!r}")
     return view
-
-
-def stop_view(view, what, sig):
-    view.send_signal(sig)
-    try:
-        rc = view.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        view.kill()
-        rc = "none (killed after 10 s)"
-    check(rc == 0, f"swarm-view ({what}) exit {rc} on {signal.Signals(sig).name}")
 
 
 def poses_by_tick(log):
@@ -137,7 +129,7 @@ check(isinstance(err, float) and 0 <= err < 5, f"formation error shown: {err}")
 live_png = page.screenshot(os.path.join(a.out, "live.png"))
 screenshot_check(live_png)
 page.close()
-stop_view(view, "live", signal.SIGTERM)
+stop_process(view, "swarm-view (live)", signal.SIGTERM)
 
 da, db = swarm_sweep.log_digest(plain_log), swarm_sweep.log_digest(viewed_log)
 flown = {f"SWARM_POSE_{i}" for i in ROLES} | {f"SWARM_{c}_{i}" for c in ("SENSE", "CMD") for i in (1, 4, 5, 6, 7)}
@@ -171,7 +163,7 @@ check(reached is True and wall < 2.0 / 4 + 5.0,
       f"playing at 4x: from 1.0 s past 3.0 s of the log in {wall:.2f} s of wall time (0.5 s at 4x, < 5.5 s)")
 screenshot_check(page.screenshot(os.path.join(a.out, "log.png")))
 page.close()
-stop_view(view, "log", signal.SIGINT)
+stop_process(view, "swarm-view (log)", signal.SIGINT)
 
 # swarm-launch --view: the launcher runs the view on the run's own URL and
 # stops it with the run. The page keeps trying until the server is up; in

@@ -45,14 +45,20 @@ class LiveFeed:
 
     def __init__(self, live, obstacles_of):
         self.live = live
-        self._obstacles_of = obstacles_of  # scenario path -> obstacles for the page
+        self._obstacles_of = obstacles_of  # run_info_t -> obstacles for the page
         self._description = None
 
     def description(self):
+        """None until the run's SWARM_RUN_INFO came and its world was read."""
+        return self._description
+
+    async def _describe(self):
         info = self.live.scene.info()
         if self._description is None and info is not None:
-            self._description = scene_module.run_description(info, self._obstacles_of(info.scenario_path))
-        return self._description
+            # Exporting the run's world.bt takes a subprocess (~0.5 s for a
+            # large forest): off the event loop, so the pages keep their frames.
+            obstacles = await asyncio.to_thread(self._obstacles_of, info)
+            self._description = scene_module.run_description(info, obstacles)
 
     def command(self, cmd):
         raise ValueError("live view: no playback commands")
@@ -65,6 +71,7 @@ class LiveFeed:
             if version == seen:
                 continue
             seen = version
+            await self._describe()
             f = self.live.scene.frame()
             if f is not None:
                 await frames.publish(json.dumps({"type": "frame", "status": {"mode": "live"}, **f}))

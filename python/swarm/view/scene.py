@@ -45,11 +45,15 @@ class Scene:
         with self._lock:
             return self._info
 
+    def latest(self):
+        """(run_info_t or None, {channel: newest raw message}): a copy."""
+        with self._lock:
+            return self._info, dict(self._raw)
+
     def frame(self):
         """The frame as a JSON-able dict (see the page's view.js), or None
         before the run's SWARM_RUN_INFO and first SWARM_TICK."""
-        with self._lock:
-            raw, info = dict(self._raw), self._info
+        info, raw = self.latest()
         if info is None or "SWARM_TICK" not in raw:
             return None
         tick = types.decode(raw["SWARM_TICK"])

@@ -6,13 +6,14 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
 const ROLE_COLORS = { pilot: 0xe63232, leader: 0xff9a1a, follower: 0x3a6bff, virtual: 0x4dd866, unknown: 0x999999 };
 const FAILSAFE_COLOR = 0xff3cf0;
+const OBSTACLE_COLOR = 0x8a7f72;
 const GHOST_RADIUS_M = 0.15;   // a virtual leader has no body: a small ghost
 const TRAIL_POINTS = 900;      // per agent: 30 s at the server's 30 frames/s
 const TRAIL_RESET_GAP_S = 1.0; // a jump in time (seek, a new run) starts the trails again
 
 const state = window.swarmState = {
   connected: false, run: null, frames: 0, rendered: 0, t_s: null, tick: null, error_m: null,
-  status: null, agents: {}, hits: 0, obstacles: 0, trails: {}, errors: [],
+  status: null, agents: {}, hits: 0, beams: 0, hitPoints: [], obstacles: 0, world: null, trails: {}, errors: [],
 };
 
 const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -77,16 +78,50 @@ function describe(run) {
     scene.add(marker);
     targets[a.id] = marker;
   }
-  for (const o of run.obstacles.shapes) scene.add(obstacleMesh(o));
-  state.obstacles = run.obstacles.shapes.length;
+  const world = run.obstacles;
+  const boxes = boxesMesh(world.boxes);
+  if (boxes) scene.add(boxes);
+  for (const o of world.shapes) scene.add(obstacleMesh(o));
+  // What was drawn, read back from the scene (not from the message), so a
+  // test of the page fails when the drawing does.
+  const drawn = scene.children.filter((o) => o.isInstancedMesh && o.userData.octomap);
+  const count = drawn.reduce((n, o) => n + o.count, 0);
+  let bounds = null;
+  if (drawn.length) {
+    const box = new THREE.Box3();
+    for (const o of drawn) { o.computeBoundingBox(); box.union(o.boundingBox); }
+    bounds = { min: box.min.toArray(), max: box.max.toArray() };
+  }
+  state.obstacles = count + world.shapes.length;
+  state.world = { source: world.source, path: world.path, boxes: count, bounds, shapes: world.shapes.length,
+                  error: world.error, note: world.note };
   const notes = [];
-  if (run.obstacles.not_drawn) notes.push(`${run.obstacles.not_drawn} generated obstacle(s) not drawn (seen as range hits)`);
-  if (run.obstacles.error) notes.push(`obstacles: ${run.obstacles.error}`);
+  if (world.source === 'octomap') notes.push(`obstacles: the run's OctoMap ${world.path} (${count} boxes)`);
+  else if (world.source === 'yaml') notes.push(`obstacles: the world YAML ${world.path} (no world.bt)`);
+  if (world.not_drawn) notes.push(`${world.not_drawn} generated obstacle(s) not drawn (seen as range hits)`);
+  for (const problem of [world.note, world.error]) if (problem) notes.push(problem);
   document.getElementById('note').textContent = notes.join('; ');
 }
 
+// The run's OctoMap as merged boxes [x0, y0, z0, x1, y1, z1] (swarm-world
+// --export-boxes): one instanced unit cube, thousands of boxes in one draw.
+function boxesMesh(boxes) {
+  if (!boxes.length) return null;
+  const mesh = new THREE.InstancedMesh(new THREE.BoxGeometry(1, 1, 1),
+    new THREE.MeshStandardMaterial({ color: OBSTACLE_COLOR }), boxes.length);
+  const m = new THREE.Matrix4(), q = new THREE.Quaternion(), c = new THREE.Vector3(), size = new THREE.Vector3();
+  boxes.forEach((b, k) => {
+    c.set((b[0] + b[3]) / 2, (b[1] + b[4]) / 2, (b[2] + b[5]) / 2);
+    size.set(b[3] - b[0], b[4] - b[1], b[5] - b[2]);
+    mesh.setMatrixAt(k, m.compose(c, q, size));
+  });
+  mesh.instanceMatrix.needsUpdate = true;
+  mesh.userData.octomap = true;
+  return mesh;
+}
+
 function obstacleMesh(o) {
-  const material = new THREE.MeshStandardMaterial({ color: 0x8a7f72, transparent: true, opacity: 0.75 });
+  const material = new THREE.MeshStandardMaterial({ color: OBSTACLE_COLOR, transparent: true, opacity: 0.75 });
   let mesh;
   if (o.type === 'box') {
     mesh = new THREE.Mesh(new THREE.BoxGeometry(...o.size), material);
@@ -128,7 +163,8 @@ function show(f) {
     d.mesh.material.color.setHex(a.failsafe ? FAILSAFE_COLOR : ROLE_COLORS[d.role]);
     d.mesh.material.emissive.setHex(a.collided ? 0xff0000 : 0x000000);
     appendTrail(d, a.p);
-    state.agents[a.id] = { role: d.role, p: a.p, failsafe: a.failsafe, collided: a.collided };
+    state.agents[a.id] = { role: d.role, p: a.p, failsafe: a.failsafe, collided: a.collided,
+                           color: d.mesh.material.color.getHexString() };
     state.trails[a.id] = d.trailCount;
   }
   setPoints(edgeLines, edges.filter(([i, j]) => p[i] && p[j]).flatMap(([i, j]) => [p[i], p[j]]));
@@ -143,7 +179,10 @@ function show(f) {
   for (const b of f.beams) for (const h of b.hits) { beams.push(b.o, h); hits.push(h); }
   setPoints(beamLines, beams);
   setPoints(hitPoints, hits);
-  state.hits = hits.length;
+  const drawnHits = hitPoints.geometry.attributes.position;
+  state.hits = drawnHits.count;
+  state.beams = beamLines.geometry.attributes.position.count / 2;
+  state.hitPoints = Array.from({ length: drawnHits.count }, (_, k) => [drawnHits.getX(k), drawnHits.getY(k), drawnHits.getZ(k)]);
   document.getElementById('clock').textContent = f.t_s.toFixed(2);
   document.getElementById('tick').textContent = f.tick;
   document.getElementById('error').textContent = f.error_m === null ? '-' : f.error_m.toFixed(3);
