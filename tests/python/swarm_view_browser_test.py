@@ -97,15 +97,17 @@ while launch.poll() is None:
         samples.append(json.loads(s))
     time.sleep(0.1)
 check(launch.returncode == 0, f"flight with the view: swarm-launch exit {launch.returncode}")
-time.sleep(0.5)  # the last frame reaches the page
+viewed_log = os.path.join(a.out, "viewed", "swarm.lcmlog")
+poses = poses_by_tick(viewed_log)
+# The last frame reaches the page: at once on an idle machine, later on a
+# loaded one (the page, not the view, is behind then).
+page.wait_for(f"swarmState.tick >= {max(poses[1]) - 2}", 10)
 run = page.evaluate("swarmState.run")
 check(run is not None and run["scenario"] == "paper_free_space" and run["agents"] == 7,
       f"page describes the run: {run}")
 final = json.loads(page.evaluate(STATE))
 shown = {int(i): v["role"] for i, v in final["agents"].items()}
 check(shown == ROLES, f"page shows agents {sorted(shown)} with roles {shown}")
-viewed_log = os.path.join(a.out, "viewed", "swarm.lcmlog")
-poses = poses_by_tick(viewed_log)
 samples = [s for s in samples if s["tick"] is not None and s["agents"]]
 ticks = sorted({s["tick"] for s in samples})
 check(len(ticks) >= 5, f"the page showed {len(ticks)} distinct ticks during the flight (>= 5)")
