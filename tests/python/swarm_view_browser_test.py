@@ -21,7 +21,7 @@ import numpy as np
 from PIL import Image
 
 from headless_chromium import Page
-from run_support import args, check, finish, processes_running
+from run_support import args, check, finish, processes_running, stop_process
 from swarm.log_frames import read_log
 
 a = args()
@@ -44,18 +44,10 @@ def start_view(*extra):
     view = subprocess.Popen([f"{a.bin}/swarm-view", "--port", str(PORT), *extra],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=a.src)
     line = view.stdout.readline()
+    if line.startswith("swarm-view: obstacles: "):  # a log's world is read before the server starts
+        line = view.stdout.readline()
     check(line.startswith(f"swarm-view: http://127.0.0.1:{PORT}/"), f"swarm-view listening: {line.strip()!r}")
     return view
-
-
-def stop_view(view, what, sig):
-    view.send_signal(sig)
-    try:
-        rc = view.wait(timeout=10)
-    except subprocess.TimeoutExpired:
-        view.kill()
-        rc = "none (killed after 10 s)"
-    check(rc == 0, f"swarm-view ({what}) exit {rc} on {signal.Signals(sig).name}")
 
 
 def poses_by_tick(log):
@@ -105,15 +97,17 @@ while launch.poll() is None:
         samples.append(json.loads(s))
     time.sleep(0.1)
 check(launch.returncode == 0, f"flight with the view: swarm-launch exit {launch.returncode}")
-time.sleep(0.5)  # the last frame reaches the page
+viewed_log = os.path.join(a.out, "viewed", "swarm.lcmlog")
+poses = poses_by_tick(viewed_log)
+# The last frame reaches the page: at once on an idle machine, later on a
+# loaded one (the page, not the view, is behind then).
+page.wait_for(f"swarmState.tick >= {max(poses[1]) - 2}", 10)
 run = page.evaluate("swarmState.run")
 check(run is not None and run["scenario"] == "paper_free_space" and run["agents"] == 7,
       f"page describes the run: {run}")
 final = json.loads(page.evaluate(STATE))
 shown = {int(i): v["role"] for i, v in final["agents"].items()}
 check(shown == ROLES, f"page shows agents {sorted(shown)} with roles {shown}")
-viewed_log = os.path.join(a.out, "viewed", "swarm.lcmlog")
-poses = poses_by_tick(viewed_log)
 samples = [s for s in samples if s["tick"] is not None and s["agents"]]
 ticks = sorted({s["tick"] for s in samples})
 check(len(ticks) >= 5, f"the page showed {len(ticks)} distinct ticks during the flight (>= 5)")
@@ -137,7 +131,7 @@ check(isinstance(err, float) and 0 <= err < 5, f"formation error shown: {err}")
 live_png = page.screenshot(os.path.join(a.out, "live.png"))
 screenshot_check(live_png)
 page.close()
-stop_view(view, "live", signal.SIGTERM)
+stop_process(view, "swarm-view (live)", signal.SIGTERM)
 
 da, db = swarm_sweep.log_digest(plain_log), swarm_sweep.log_digest(viewed_log)
 flown = {f"SWARM_POSE_{i}" for i in ROLES} | {f"SWARM_{c}_{i}" for c in ("SENSE", "CMD") for i in (1, 4, 5, 6, 7)}
@@ -171,7 +165,7 @@ check(reached is True and wall < 2.0 / 4 + 5.0,
       f"playing at 4x: from 1.0 s past 3.0 s of the log in {wall:.2f} s of wall time (0.5 s at 4x, < 5.5 s)")
 screenshot_check(page.screenshot(os.path.join(a.out, "log.png")))
 page.close()
-stop_view(view, "log", signal.SIGINT)
+stop_process(view, "swarm-view (log)", signal.SIGINT)
 
 # swarm-launch --view: the launcher runs the view on the run's own URL and
 # stops it with the run. The page keeps trying until the server is up; in
