@@ -39,6 +39,14 @@ add_subdirectory(simulator)
 add_subdirectory(agents)
 add_subdirectory(tools)
 
+# The programs a run uses (tools/swarm-launch with --render, as
+# `tools/quickstart run` flies): built first and alone by quickstart, so that
+# the first flight does not wait for the tests and fuzz targets.
+# swarm-launch brings the recorder (swarm-record) and the stock logger's
+# queue shim with it (tools/launch).
+add_custom_target(swarm-programs)
+add_dependencies(swarm-programs swarm-launch swarm-sim swarm-agent swarm-report swarm-render)
+
 if(SWARM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
