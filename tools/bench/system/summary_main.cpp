@@ -14,8 +14,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 
 namespace {
@@ -23,6 +25,9 @@ namespace {
 using nlohmann::json;
 
 int g_not_measured = 0;  // figures a run should have given and did not
+// Our lockstep real-time factor per drone count, as printed above (the
+// paper's 7 agents, each sweep point), for the rows beside the peer.
+std::map<int, double> g_ours_lockstep;
 
 json load(const std::string& path, const char* what) {
   if (path.empty()) return nullptr;
@@ -168,18 +173,46 @@ void timing(const json& j) {
 }
 
 // The peer simulator's figure for `drones`, measured in the same run by the
-// optional peer benchmark ({"peer", "version", "points": [{"drones",
-// "realtime_factor"}]}); "not measured" otherwise, never a remembered number.
+// optional peer benchmark (tools/bench/peer: {"peer", "version", "points":
+// [{"drones", "realtime_factor" or "error"}]}, or {"error"} when it was not
+// run or could not be installed); "not measured" with the reason otherwise,
+// never a remembered number. Not counted as missing: the peer is optional.
+std::string peerName(const json& peer) {
+  return peer.value("peer", std::string("?")) + " " + peer.value("version", std::string("?"));
+}
 std::string peerBeside(const json& peer, int drones) {
+  if (!peer.is_object()) return "peer: not measured (no peer benchmark in this run)";
+  if (peer.contains("error")) return "peer: not measured (" + peer.value("error", std::string("?")) + ")";
+  for (const json& p : peer.value("points", json::array())) {
+    if (p.value("drones", 0) != drones) continue;
+    if (!num(p, "realtime_factor")) return "peer: not measured (" + p.value("error", std::string("no figure")) + ")";
+    char b[128];
+    std::snprintf(b, sizeof b, "peer %s: %.2f", peerName(peer).c_str(), *num(p, "realtime_factor"));
+    return b;
+  }
+  return "peer: not measured (not flown with " + std::to_string(drones) + " drones)";
+}
+
+// Both systems' real-time factors for each drone count either flew, side by
+// side: ours in lockstep (full system: agent processes, LCM, range sensing,
+// log) and the peer's (one process, no sensing; tools/bench/peer says what).
+void sideBySide(const json& peer) {
+  std::set<int> counts;
+  for (const auto& [n, factor] : g_ours_lockstep) counts.insert(n);
   if (peer.is_object())
-    for (const json& p : peer.value("points", json::array()))
-      if (p.value("drones", 0) == drones && num(p, "realtime_factor")) {
-        char b[128];
-        std::snprintf(b, sizeof b, "peer %s %s: %.2f", peer.value("peer", std::string("?")).c_str(),
-                      peer.value("version", std::string("?")).c_str(), *num(p, "realtime_factor"));
-        return b;
-      }
-  return "peer: not measured";
+    for (const json& p : peer.value("points", json::array())) counts.insert(p.value("drones", 0));
+  std::string how = "peer: not measured";
+  if (peer.is_object() && !peer.contains("error"))
+    how = "peer " + peerName(peer) + " (" + peer.value("engine", std::string("?")) + ", physics " +
+          std::to_string(peer.value("physics_hz", 0)) + " Hz, control " + std::to_string(peer.value("control_hz", 0)) +
+          " Hz, no sensing)";
+  std::printf("\nreal-time factor (simulated s / wall s), both systems in this run; %s\n", how.c_str());
+  for (const int n : counts) {
+    const auto ours = g_ours_lockstep.find(n);
+    char b[64] = "ours: not flown";
+    if (ours != g_ours_lockstep.end()) std::snprintf(b, sizeof b, "ours %.2f (lockstep)", ours->second);
+    row("  " + std::to_string(n) + " drones", b, peerBeside(peer, n), "swarm-bench + tools/bench/peer");
+  }
 }
 
 // The paper's 7 agents in lockstep (tools/swarm-bench writes this file:
@@ -196,8 +229,9 @@ void lockstep(const json& j, const std::string& dir, const json& peer) {
   if (!metrics.empty() && metrics[0] != '/') metrics = dir + "/" + metrics;
   const json m = load(metrics, "swarm-report");
   const std::optional<double> wall = num(j, "wall_s"), sim = num(j, "simulated_s");
-  row(what, fmt("%.1f sim s / wall s", num(sub(m, "sim_status"), "realtime_factor")), peerBeside(peer, 7),
-      "swarm-launch");
+  const std::optional<double> factor = num(sub(m, "sim_status"), "realtime_factor");
+  if (factor) g_ours_lockstep.emplace(7, *factor);
+  row(what, fmt("%.1f sim s / wall s", factor), peerBeside(peer, 7), "swarm-launch");
   row("  the whole command (start-up, log, report)", fmt2("%.0f s in %.1f s", sim, wall),
       fmt("%.1f sim s / wall s", sim && wall && *wall > 0 ? std::optional(*sim / *wall) : std::nullopt), "swarm-launch");
   row("  messages lost / late / duplicate",
@@ -247,8 +281,9 @@ void sweep(const json& j, const json& peer) {
         fmt2("%.0f / %.0f us", num(sub(p, "sim_tick_cost_us"), "mean"), num(sub(p, "sim_tick_cost_us"), "p99")),
         fmt2("sim CPU %.0f %%, %.1f MB", scaled(sim_cpu, 100), num(p, "sim_vm_rss_mb")),
         "swarm-bench-system");
-    row(n + ": lockstep", fmt("%.2f sim s / wall s", num(p, "lockstep_sim_s_per_wall_s")), peerBeside(peer, agents),
-        "swarm-bench-system");
+    const std::optional<double> factor = num(p, "lockstep_sim_s_per_wall_s");
+    if (factor) g_ours_lockstep.emplace(agents, *factor);  // the paper's 7 agents first, when both flew 7
+    row(n + ": lockstep", fmt("%.2f sim s / wall s", factor), peerBeside(peer, agents), "swarm-bench-system");
   }
 }
 
@@ -275,6 +310,7 @@ int doMain(int argc, char** argv) {
   if (json j = load(f_lockstep, "swarm-launch (lockstep)"); !j.is_null())
     lockstep(j, std::filesystem::path(f_lockstep).parent_path().string(), peer);
   if (json j = load(f_sweep, "swarm-bench-system"); !j.is_null()) sweep(j, peer);
+  sideBySide(peer);
   if (g_not_measured > 0) {
     std::printf("\n%d figures not measured (see the lines above): this table is incomplete\n", g_not_measured);
     return 1;
