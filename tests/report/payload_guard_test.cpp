@@ -130,6 +130,21 @@ TEST(EventIngest, SignedEnvelopesAreUnwrapped) {
   EXPECT_EQ(ingest.guard().bad_envelopes, 1);
 }
 
+// A stock lcm-logger writes the launcher's empty warm-up messages when it
+// hears them (tools/launch/logger_warmup.hpp): the reader names them, and
+// they are not mistaken for another program's traffic.
+TEST(RunDecoder, LoggerWarmUpIsCountedApartFromForeignChannels) {
+  swarm::logio::RunDecoder decoder;
+  EXPECT_FALSE(decoder.feed("LCM_LOGGER_WARMUP_12", nullptr, 0, 0));
+  EXPECT_FALSE(decoder.feed("LCM_LOGGER_WARMUP_3", nullptr, 0, 0));
+  const uint8_t other[3] = {1, 2, 3};
+  EXPECT_FALSE(decoder.feed("SOMEONE_ELSES", other, sizeof other, 0));
+  EXPECT_EQ(decoder.stats().logger_warmup, 2);
+  EXPECT_EQ(decoder.stats().foreign_channel, 1);
+  EXPECT_EQ(decoder.stats().undecodable, 0);
+  EXPECT_EQ(decoder.stats().decoded, 0);
+}
+
 TEST(PayloadGuard, EnvelopeWithAnImpossiblePayloadSizeIsRejected) {
   swarmmsg::signed_envelope_t env{};
   env.payload_size = 3;

@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "warmup_channel.hpp"
+
 namespace swarm::launch {
 
 int mpudpmPortIndex(const std::string& channel, int nports) {
@@ -34,7 +36,7 @@ int warmUpLoggerPorts(const std::string& lcm_url, const std::vector<std::string>
   std::vector<std::string> channel(static_cast<size_t>(nports));
   int found = 0;
   for (int k = 0; found < needed && k < 1000 * nports; ++k) {
-    const std::string name = "LCM_LOGGER_WARMUP_" + std::to_string(k);
+    const std::string name = std::string(swarm::logio::kLoggerWarmupPrefix) + std::to_string(k);
     const size_t p = static_cast<size_t>(mpudpmPortIndex(name, nports));
     if (wanted[p] && channel[p].empty()) {
       channel[p] = name;

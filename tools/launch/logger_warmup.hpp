@@ -9,7 +9,8 @@
 // was missing from the log (measured: the first status of the agents started
 // first). Publishing one empty message on a channel of each port the run's
 // channels use, and waiting for the logger to hear them, closes the race:
-// these LCM_LOGGER_WARMUP_<k> channels are the only extra entries in the log.
+// these LCM_LOGGER_WARMUP_<k> channels (logio/warmup_channel.hpp) are the only
+// extra entries a stock logger's log can hold; swarm-record does not write them.
 // (Only those ports: a logger on all 1000 ports of a 100-agent range passes
 // FD_SETSIZE and LCM's select() aborts.)
 #pragma once

@@ -6,6 +6,7 @@
 #include "bridge/decode_exact.hpp"
 #include "bridge/payload_guard.hpp"
 #include "swarmmsg/signed_envelope_t.hpp"
+#include "warmup_channel.hpp"
 
 namespace swarm::logio {
 namespace {
@@ -22,6 +23,10 @@ bool isEnvelope(const uint8_t* data, size_t size) {
 }  // namespace
 
 bool RunDecoder::feed(const std::string& channel, const uint8_t* data, size_t size, int64_t recv_utime) {
+  if (isLoggerWarmupChannel(channel)) {
+    ++stats_.logger_warmup;
+    return false;
+  }
   const std::string kind = bridge::channelKind(channel);
   const auto id = bridge::channelId(channel);
   if (!bridge::payloadCountsFit(channel, data, size)) {

@@ -25,6 +25,7 @@ namespace swarm::logio {
 struct DecodeStats {
   int64_t decoded = 0;
   int64_t foreign_channel = 0;  // not a SWARM_* channel we know
+  int64_t logger_warmup = 0;    // the launcher's warm-up messages a stock logger wrote (warmup_channel.hpp)
   int64_t undecodable = 0;      // a known channel whose payload does not decode exactly
   int64_t id_mismatch = 0;      // per-drone message whose id differs from its channel (or is < 1)
   int64_t unwrapped_envelopes = 0;  // signed messages read through their envelope

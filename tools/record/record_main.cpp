@@ -30,6 +30,7 @@
 #include "answer_ledger.hpp"
 #include "bridge/bus.hpp"
 #include "bridge/channels.hpp"
+#include "warmup_channel.hpp"
 #include "bridge/process_cli.hpp"
 #include "bridge/runtime.hpp"
 #include "swarmmsg/agent_pose_t.hpp"
@@ -77,7 +78,9 @@ int doMain(int argc, char** argv) {
   bus.subscribeRaw(
       ".*",
       [&](const lcm::ReceiveBuffer& rbuf, const std::string& channel) {
-        if (channel == b::kRecorderChannel) return;
+        // Its own acknowledgements, and the launcher's warm-up messages, which
+        // only open the ports: the log holds the run's typed messages only.
+        if (channel == b::kRecorderChannel || swarm::logio::isLoggerWarmupChannel(channel)) return;
         lcm::LogEvent ev{};
         ev.timestamp = rbuf.recv_utime;
         ev.channel = channel;

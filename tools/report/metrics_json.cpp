@@ -202,6 +202,7 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   j["sim_status"] = m.sim.seen ? json(m.sim) : json(nullptr);
   j["decode"] = {{"decoded", decode.decoded},
                  {"foreign_channel", decode.foreign_channel},
+                 {"logger_warmup", decode.logger_warmup},
                  {"undecodable", decode.undecodable + guard.rejected_by_guard + guard.decode_exceptions + guard.bad_envelopes},
                  {"id_mismatch", decode.id_mismatch},
                  {"rejected_by_guard", guard.rejected_by_guard},
