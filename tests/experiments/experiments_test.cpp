@@ -11,6 +11,7 @@
 
 #include <cstdlib>
 #include <optional>
+#include <vector>
 
 #include "run_helpers.hpp"
 
@@ -55,15 +56,24 @@ std::string mode() {
   return m ? m : "lockstep";
 }
 
-// Peak formation error over the avoidance episodes that start once the
-// formation has formed (the take-off, where drones also push apart, is the
-// "formed at" column of the README's table); nothing without such an episode.
-std::optional<double> peakAvoidingOnceFormed(const nlohmann::json& m) {
-  if (m["convergence_time_s"].is_null()) return std::nullopt;
+// The avoidance episodes that start once the formation has formed: the
+// obstacles. The take-off, where drones also push apart, ends before the
+// "formed at" column of the README's table, and an episode there says
+// nothing about obstacles. None when the formation never formed.
+std::vector<nlohmann::json> avoidingOnceFormed(const nlohmann::json& m) {
+  std::vector<nlohmann::json> out;
+  if (m["convergence_time_s"].is_null() || !m.contains("avoidance")) return out;
   const double formed_s = m["convergence_time_s"].get<double>();
-  std::optional<double> peak;
   for (const auto& e : m["avoidance"])
-    if (e["start_s"].get<double>() >= formed_s && !e["peak_formation_error_m"].is_null())
+    if (e["start_s"].get<double>() >= formed_s) out.push_back(e);
+  return out;
+}
+
+// Peak formation error over those episodes; nothing without one.
+std::optional<double> peakAvoidingOnceFormed(const nlohmann::json& m) {
+  std::optional<double> peak;
+  for (const auto& e : avoidingOnceFormed(m))
+    if (!e["peak_formation_error_m"].is_null())
       peak = std::max(peak.value_or(0.0), e["peak_formation_error_m"].get<double>());
   return peak;
 }
@@ -104,8 +114,12 @@ TEST_P(Paper, Experiment) {
   }
   EXPECT_GE(m["reconfiguring_ticks"].get<int64_t>(), x.min_reconfiguring_ticks) << "eq. 17 never acted";
   if (x.recover_by_s) {
-    // At least one episode; every one ends with the shape back, and the last one by the stated time.
-    ASSERT_FALSE(m["avoidance"].empty()) << "no avoidance episode: nothing to recover from";
+    // At least one episode once formed (an obstacle met: a take-off episode
+    // alone would let a run that never met its obstacle pass); every episode
+    // ends with the shape back, and the last one by the stated time.
+    ASSERT_FALSE(avoidingOnceFormed(m).empty())
+        << "no avoidance episode once formed (" << m["avoidance"].size()
+        << " in all): the obstacle was never met, nothing to recover from";
     double last = 0;
     for (const auto& e : m["avoidance"]) {
       ASSERT_FALSE(e["recovered_at_s"].is_null()) << "not recovered after the episode at " << e["start_s"];
