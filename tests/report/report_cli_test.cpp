@@ -132,8 +132,10 @@ TEST_F(ReportCli, PlotsAreDrawnWhenGnuplotIsInstalled) {
     EXPECT_TRUE(fs::exists(out(std::string("plots/") + s + ".gp"))) << s;
   const nlohmann::json m = readJson(out("metrics.json"));
   if (swarm::report::findOnPath("gnuplot").empty()) {
+    // The report says so; the drawing itself is not tested here, and the
+    // run shows it as skipped rather than passed.
     EXPECT_NE(readFile(*dir_ / "stderr.txt").find("gnuplot not installed"), std::string::npos);
-    return;
+    GTEST_SKIP() << "gnuplot is not on PATH: the plots were not drawn (apt-get install gnuplot-nox)";
   }
   for (const char* s : {"trajectories", "tracking_error", "accelerations", "safety"}) {
     const std::string png = out(std::string("plots/") + s + ".png");
