@@ -22,6 +22,7 @@ namespace {
 static_assert(swarmmsg::command_t::MODE_FLY == 1, "autonomy::Outputs::command_mode is 1 when flying (brain.cpp)");
 
 constexpr int64_t kStatusPeriodNs = 100'000'000;  // 10 Hz
+constexpr int64_t kEndOfRunGraceNs = 100'000'000;  // reading what is still in flight when the run ends
 
 }  // namespace
 
@@ -248,6 +249,11 @@ int AgentNode::run() {
     else deadline = stats_.recordPeriodic(deadline, wake, done, period_ns);
     maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING);
   }
+  // The neighbours' last poses may still be on the way (a reordering link
+  // holds some back): read them before the final counts, so that a pose that
+  // arrives after a later one is counted late, as it is, and not lost.
+  if (loop_->runEnded() && !bridge::stopRequested())
+    bus_->handleUntil(bridge::monoNowNs() + kEndOfRunGraceNs, [] { return bridge::stopRequested(); });
   publishStatus(swarmmsg::agent_status_t::STATE_DONE,
                 rc == 3 ? "simulator lost" : (loop_->runEnded() ? "run ended" : "stopped by signal"));
   if (opt_.verbose || rc != 0)

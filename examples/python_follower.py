@@ -15,7 +15,9 @@ poses of tick k-1, computes from those, and answers with its command of k.
 
 The law is Theorem 3 of the stress-matrix paper (time-varying leaders):
   u_i = -(1/gamma_i) sum_j w_ij (alpha (p_i - p_j) - u_j) - k sat((p_i - p*_i)/phi)
-with u_j the velocity neighbour j shares (agent_pose_t.v_cmd_W). This example
+with u_j the velocity neighbour j shares (agent_pose_t.v_cmd_W): its law's
+nominal velocity, without its robust term, which each drone keeps to itself
+as swarm-agent does (the README's first departure from the paper). This example
 has no obstacle or drone-drone avoidance: fly it in free space.
 """
 import argparse
@@ -93,6 +95,7 @@ class Config:
         self.k_altitude = veh.get("altitude_gain", 6.0)
         self.d_altitude = veh.get("altitude_damping", 4.0)
         self.max_horiz_accel_mps2 = veh.get("max_accel_mps2", 4.0)
+        self.ff_smoothing = veh.get("feed_forward_smoothing", 1.0)
         self.mass_kg = af["mass_kg"]
         self.drag_linear_Ns_per_m = np.array(af.get("drag_linear_Ns_per_m", [0.0] * 3))
         self.drag_quadratic_Ns2_per_m2 = np.array(af.get("drag_quadratic_Ns2_per_m2", [0.0] * 3))
@@ -160,6 +163,7 @@ class Follower:
         self.dt_s = 0.01            # control period, from SWARM_TICK
         self.stop_signal = 0
         self.v_prev = None          # the Jacobi sweep's last velocity
+        self.a_ff = np.zeros(3)     # the formation velocity's rate, smoothed (acceleration feed-forward)
         self.seq = {"pose": 0, "cmd": 0}
         self.sent = {}              # channel -> messages published (the launcher audits the log with it)
         self.ticks = 0
@@ -262,25 +266,33 @@ class Follower:
         robust = cfg.k_robust * e / max(np.linalg.norm(e), cfg.phi_m)   # k sat(e / phi)
         u = (-total / cfg.gamma - robust) * mask
         # One relaxed Jacobi sweep, then the follower's speed and acceleration limits.
-        v_prev = self.v_prev if self.v_prev is not None else v * mask
+        first_sweep = self.v_prev is None
+        v_prev = v * mask if first_sweep else self.v_prev
         v_form = v_prev + cfg.relaxation * (u - v_prev)
         v_form = v_prev + clamp_norm(clamp_norm(v_form, cfg.max_speed_mps) - v_prev, cfg.max_accel_mps2 * dt_s)
         self.v_prev = v_form
-        # Velocity loop; altitude held on its own in a 2D formation.
-        a_des = cfg.k_velocity * (v_form - v)
+        # What the neighbours feed forward: the same velocity less the robust
+        # term (shared, it would reach every follower through Omega_ff^-1 Gamma).
+        v_shared = clamp_norm(v_form + robust * mask, cfg.max_speed_mps)
+        # Velocity loop with the formation velocity's rate fed forward (as
+        # swarm-agent: without it the follower lags its targets through a
+        # rotation); altitude held on its own in a 2D formation.
+        rate = np.zeros(3) if first_sweep else clamp_norm((v_form - v_prev) / dt_s, cfg.max_horiz_accel_mps2)
+        self.a_ff += cfg.ff_smoothing * (rate - self.a_ff)
+        a_des = self.a_ff + cfg.k_velocity * (v_form - v)
         z_ref = cfg.altitude_m if cfg.dim == 2 else p_star[2]
         a_des[2] = cfg.k_altitude * (z_ref - p[2]) + cfg.d_altitude * (v_star[2] * (cfg.dim == 3) - v[2])
         fade = min(max((p[2] - 0.1) / GROUND_FADE_M, 0.0), 1.0)
         a_des[:2] = clamp_norm(a_des[:2], cfg.max_horiz_accel_mps2) * fade
         thrust_N, q_sp = setpoint(a_des, v, st.q_WB, cfg)
-        self.send(k, t_s, p, v, v_form, a_des, thrust_N, q_sp)
+        self.send(k, t_s, p, v, v_form, v_shared, a_des, thrust_N, q_sp)
 
-    def send(self, k, t_s, p, v, v_form, a_des, thrust_N, q_sp):
+    def send(self, k, t_s, p, v, v_form, v_shared, a_des, thrust_N, q_sp):
         pose = swarmmsg.agent_pose_t()
         pose.utime, pose.tick, pose.seq, pose.agent_id = int(round(t_s * 1e6)), k, self.seq["pose"], self.cfg.id
         pose.role = swarmmsg.agent_pose_t.ROLE_FOLLOWER
         pose.flags = swarmmsg.agent_pose_t.FLAG_AIRBORNE if p[2] > 0.05 else 0
-        pose.p_W, pose.v_W, pose.v_cmd_W, pose.a_W = (list(map(float, x)) for x in (p, v, v_form, a_des))
+        pose.p_W, pose.v_W, pose.v_cmd_W, pose.a_W = (list(map(float, x)) for x in (p, v, v_shared, a_des))
         self.publish(f"SWARM_POSE_{self.cfg.id}", pose)
         cmd = swarmmsg.command_t()
         cmd.utime, cmd.tick, cmd.seq, cmd.drone_id = pose.utime, k, self.seq["cmd"], self.cfg.id

@@ -1,8 +1,21 @@
 #include "common/sequence_tracker.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace swarm {
+namespace {
+
+// a - b, saturated: sequence numbers come off the wire and may be any int64
+// (a garbage message with a valid fingerprint), and an overflowing difference
+// turned a jump from -9e18 to 3e18 into a loop over 1e19 numbers.
+int64_t difference(int64_t a, int64_t b) {
+  int64_t d = 0;
+  if (__builtin_sub_overflow(a, b, &d)) return a > b ? std::numeric_limits<int64_t>::max() : std::numeric_limits<int64_t>::min();
+  return d;
+}
+
+}  // namespace
 
 SequenceCounts& SequenceCounts::operator+=(const SequenceCounts& o) {
   received += o.received;
@@ -52,7 +65,7 @@ SeqArrival SequenceTracker::observe(int64_t seq) {
     return again ? SeqArrival::kRestart : SeqArrival::kFirst;
   }
   if (seq > highest_) {
-    const int64_t hole = seq - highest_ - 1;
+    const int64_t hole = difference(seq, highest_) - 1;
     if (hole > kMaxHole) {
       startAt(seq);
       ++counts_.restarts;
@@ -66,7 +79,7 @@ SeqArrival SequenceTracker::observe(int64_t seq) {
     counts_.lost += hole;
     return hole > 0 ? SeqArrival::kAfterHole : SeqArrival::kNext;
   }
-  if (highest_ - seq >= kWindow) {
+  if (difference(highest_, seq) >= kWindow) {
     startAt(seq);
     ++counts_.restarts;
     return SeqArrival::kRestart;

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 namespace swarm {
@@ -128,6 +129,17 @@ TEST(SequenceTracker, AForgedJumpIsAnotherSenderNotALoss) {
   t.observe(10);
   EXPECT_EQ(t.observe(10 + 1'000'000'000), SeqArrival::kRestart);
   EXPECT_EQ(t.counts().lost, 0);
+}
+
+TEST(SequenceTracker, NumbersAtTheEndsOfTheRangeAreRestartsNotOverflows) {
+  // Garbage with a valid fingerprint carries any int64 as its number.
+  constexpr int64_t kMin = std::numeric_limits<int64_t>::min(), kMax = std::numeric_limits<int64_t>::max();
+  const SequenceCounts c = feed({0, 1, kMin, 3576497602213798272, kMin + 1, kMax, 2, 3});
+  EXPECT_EQ(c.received, 8);
+  EXPECT_EQ(c.lost, 0);
+  EXPECT_EQ(c.late, 0);
+  EXPECT_EQ(c.duplicate, 0);
+  EXPECT_EQ(c.restarts, 5);  // each jump of more than kMaxHole, up or down (the last, 2 -> 3, is next)
 }
 
 TEST(SequenceTracker, AHoleWiderThanTheWindowIsCountedAndForgotten) {

@@ -41,14 +41,14 @@ TEST_F(BadInputSoak, HundredThousandMessagesOnEveryChannelLeaveTheFlightUnchange
            "bytes, other types, truncated, padded, huge, NaN/inf, wrong ids, out-of-range commands, replays, "
            "foreign-key envelopes), 20 per tick, lockstep");
   const std::string scenario = systest::source(faulttest::kScenario);
+  // No report from the launcher: the test reports the log without the
+  // injected messages itself (below).
   const std::vector<std::string> flight = {scenario, "--mode", "lockstep", "--duration", kDuration,
-                                           "--end-on-agent-death"};
+                                           "--end-on-agent-death", "--no-report"};
 
   // The same flight without injection: what "unaffected" means.
   const std::string clean = systest::freshDir("bad_input_soak_clean");
-  std::vector<std::string> clean_args = flight;
-  clean_args.push_back("--no-report");
-  const systest::RunResult c = systest::runLaunch(clean_args, clean, 200);
+  const systest::RunResult c = systest::runLaunch(flight, clean, 200);
   ASSERT_EQ(c.exit_code, 0) << c.output;
 
   const std::string dir = systest::freshDir("bad_input_soak");
