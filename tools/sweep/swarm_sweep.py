@@ -218,9 +218,13 @@ METRICS = [
     # even when its flight is bit for bit another's (equal log digests).
     ("late_messages", "late in log", "", 1),
     ("formation_error_samples", "error samples", "", 1),
+    # A lockstep barrier that timed out (a process starved for longer than
+    # timing.lockstep_timeout_s of wall time) let a tick go on without some
+    # process's answer: that flight depended on the machine's load.
+    ("barrier_timeouts", "barrier timeouts", "", 1),
 ]
 # Run-quality columns: in runs.csv and every run's row, not in the per-point table.
-QUALITY = ("messages_dropped", "late_messages", "formation_error_samples")
+QUALITY = ("messages_dropped", "late_messages", "formation_error_samples", "barrier_timeouts")
 FLAGS = ["never_formed", "never_recovered"]
 
 
@@ -283,6 +287,7 @@ def run_metrics(metrics, run_dir):
         "messages_dropped": metrics.get("messages_dropped"),
         "late_messages": (metrics.get("decode") or {}).get("late_messages"),
         "formation_error_samples": metrics.get("formation_error_samples"),
+        "barrier_timeouts": metrics.get("barrier_timeouts"),
         "never_formed": formed is None,
         "never_recovered": never_recovered,
     }
@@ -739,10 +744,13 @@ class Runner:
 
     def run_retrying_late(self, run, retries):
         """run(), flown again up to `retries` times while its log has late
-        messages: the flight is the same (lockstep), its measurement complete."""
+        messages (the flight is the same in lockstep, its measurement not
+        complete) or its lockstep barrier timed out (the flight itself
+        depended on the load)."""
         rec = self.run(run)
         for attempt in range(1, retries + 1):
-            if not rec or rec["status"] != "ok" or not (rec["metrics"] or {}).get("late_messages"):
+            m = (rec or {}).get("metrics") or {}
+            if not rec or rec["status"] != "ok" or not (m.get("late_messages") or m.get("barrier_timeouts")):
                 break
             os.remove(os.path.join(run["dir"], LAUNCH_EXIT))
             again = self.run(run)
@@ -888,8 +896,12 @@ def existing_record(run, retry_failed):
     if not rec or rec.get("schema") != RECORD_SCHEMA or rec.get("inputs") != run["inputs"]:
         return None
     if rec.get("status") == "ok":
-        if load_metrics_json(os.path.join(run["dir"], "metrics.json")) is None:
+        metrics = load_metrics_json(os.path.join(run["dir"], "metrics.json"))
+        if metrics is None:
             return None
+        # Tabled from the run's metrics.json, so that a run flown before a
+        # column was added has it too.
+        rec["metrics"] = run_metrics(metrics, run["dir"])
         return rec
     return None if retry_failed else rec
 
@@ -1076,6 +1088,13 @@ def write_tables(spec, points, runs, records, out, command):
               "swarm-report leaves the ticks it could not complete out of the formation error, so those runs' "
               "error metrics rest on fewer samples (columns \"late in log\", \"error samples\" below): %s."
               % (len(late), ", ".join(late))]
+    timed_out = [r["id"] for r in runs
+                 if ((records.get(r["id"]) or {}).get("metrics") or {}).get("barrier_timeouts")]
+    if timed_out:
+        L += ["", "%d run(s) had lockstep barrier timeouts (a process starved for longer than "
+              "timing.lockstep_timeout_s of wall time, so a tick went on without its answer): their flights "
+              "depended on the machine's load and are not the deterministic ones (column \"barrier timeouts\" "
+              "below; `--retry-late K` flies them again): %s." % (len(timed_out), ", ".join(timed_out))]
     L += ["", "## Failed runs", ""]
     failed = [r for r in runs if r["id"] in records and records[r["id"]]["status"] != "ok"]
     if failed:
@@ -1262,7 +1281,8 @@ def parse_args(argv):
     ap.add_argument("--retry-failed", action="store_true", help="fly failed runs again (ok runs are kept)")
     ap.add_argument("--retry-late", type=int, default=0, metavar="K",
                     help="fly a run again, up to K times, while its log has messages recorded late (a busy "
-                         "machine: its error metrics then rest on fewer samples); default 0: flag them only")
+                         "machine: its error metrics then rest on fewer samples) or its lockstep barrier timed "
+                         "out (its flight depended on the load); default 0: flag them only")
     ap.add_argument("--table-only", action="store_true", help="fly nothing: table the runs already done")
     ap.add_argument("--dry-run", action="store_true", help="print the planned runs and exit")
     ap.add_argument("--no-netns", action="store_true",
