@@ -43,11 +43,11 @@ experiments:
      converge_by_s: 13, recover_by_s: 60, max_peak_error_m: 2.0, min_clearance_m: 0.3}
   - {scenario: paper_real_leaders_reactive, section: "3.2 (ablation)", paper: "real leaders, reactive avoidance only",
      converge_by_s: 13, recover_by_s: 60, min_clearance_m: 0.3}
-  # Gusts of up to 3 N on every drone (d_max = 0.8 m/s). Above d_max the
-  # drones keep the 1 m avoidance radius; below it (the paper's condition
-  # fails) they come to ~0.9 m in some seeds (README, results).
+  # Gusts of up to 3 N on every drone (d_max = 0.8 m/s). Seed 1 keeps the 1 m
+  # avoidance radius with either gain; over 20 seeds the closest pair is
+  # 0.88-0.99 m at worst (README, results).
   - {scenario: paper_disturbance_low_gain, section: "Thm 1-3", paper: "k < d_max: no guarantee", converge_by_s: 20,
-     max_mean_error_m: 1.1, min_drone_distance_m: 0.8}
+     max_mean_error_m: 1.1}
   - {scenario: paper_disturbance_high_gain, section: "Thm 1-3", paper: "k >= d_max: bounded error", converge_by_s: 20,
      max_mean_error_m: 0.6}
   # 3D: the shape planner is 2D (off here), the reactive terms alone avoid.

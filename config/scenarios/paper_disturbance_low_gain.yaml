@@ -28,6 +28,10 @@ scenario:
   control:
     follower: {law: theorem3, alpha: 1.0, k_robust: 0.2, boundary_layer_m: 0.3, max_speed_mps: 5.0, max_accel_mps2: 4.0}
     avoidance: {sensing_radius_m: 2.0, warning_radius_m: 1.0, k_obstacle: 0.6, k_collision: 0.2, k_reconfiguration: 0.0}
+    # The drone-drone cap keeps 0.5 m between bodies instead of 0.1 m: a gust
+    # (2 m/s^2 on this airframe) moves a drone ~0.2 m within the velocity
+    # loop's 0.4 s, and with 0.1 m two drones touched in 2-3 of 20 seeds.
+    safety: {drone_margin_m: 0.5}
     vehicle: {velocity_gain: 2.5, altitude_gain: 6.0, altitude_damping: 4.0, max_accel_mps2: 4.0}
   disturbance: {max_force_N: 3.0, period_s: 6.0}   # [N], [s]
   sensor: {pattern: ring, beams: 32, max_range_m: 2.0, noise_std_m: 0.01}
