@@ -52,4 +52,4 @@ experiments:
      max_mean_error_m: 0.6}
   # 3D: the shape planner is 2D (off here), the reactive terms alone avoid.
   - {scenario: paper_3d, section: "6 (open)", paper: "3D left as future work", converge_by_s: 13, recover_by_s: 32,
-     min_clearance_m: 0.1, min_drone_distance_m: 0.95}
+     min_clearance_m: 0.3, min_drone_distance_m: 0.95}

@@ -37,6 +37,10 @@ scenario:
   control:
     follower: {law: theorem3, alpha: 1.0, k_robust: 0.05, boundary_layer_m: 0.1, max_speed_mps: 5.0, max_accel_mps2: 4.0}
     avoidance: {sensing_radius_m: 2.0, warning_radius_m: 1.0, k_obstacle: 0.6, k_collision: 0.2, k_reconfiguration: 0.0}
+    # The obstacle cap acts from 0.4 m, more gently (0.6/s; defaults 0.3 m,
+    # 0.8/s): with the defaults the drones came to 0.25 m of the blocks, with
+    # these they keep 0.51 m (swarm-tune, seeds 1-12).
+    safety: {obstacle_margin_m: 0.4, obstacle_gain_per_s: 0.6}
     vehicle: {velocity_gain: 2.5, altitude_gain: 6.0, altitude_damping: 4.0, max_accel_mps2: 4.0}
   sensor: {pattern: sphere, beams: 64, max_range_m: 2.0, noise_std_m: 0.01}
   metrics: {tolerance_m: 0.3, hold_s: 2.0}
