@@ -14,8 +14,10 @@ bool writePublishReport(const std::string& path, const std::string& process, con
   if (path.empty()) return true;
   nlohmann::json channels = nlohmann::json::object();
   for (const auto& [ch, n] : bus.publishedPerChannel()) channels[ch] = {{"sent", n.sent}, {"failed", n.failed}};
-  const nlohmann::json j{{"process", process}, {"pid", static_cast<int>(getpid())},
-                         {"channels", channels}};
+  nlohmann::json j{{"process", process}, {"pid", static_cast<int>(getpid())}, {"channels", channels}};
+  // What the receiving side measured of its own losses: datagrams the
+  // kernel dropped because this process's socket buffer was full.
+  if (const UdpmCounters* rx = bus.directCounters()) j["kernel_dropped"] = rx->kernel_dropped;
   std::error_code ec;
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);

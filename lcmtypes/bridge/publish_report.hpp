@@ -4,7 +4,8 @@
 // count must not depend on the log it is checked against.
 //
 // Format (JSON): {"process": "agent-3", "pid": 1234,
-//   "channels": {"SWARM_POSE_3": {"sent": 1500, "failed": 0}, ...}}
+//   "channels": {"SWARM_POSE_3": {"sent": 1500, "failed": 0}, ...},
+//   "kernel_dropped": 0}   (receive buffer overflows; only with the direct receive path)
 // Every publish goes through the Bus, so the counts are exact whenever the
 // file exists; a process that was killed or crashed leaves none.
 #pragma once

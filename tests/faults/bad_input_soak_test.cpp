@@ -5,11 +5,14 @@
 // runs to the end; every injected message reaches the log (the logger lost
 // none) and each process refused exactly the injected messages it hears
 // (its final msgs_rejected, the simulator's msgs_rejected + commands_rejected,
-// against swarm-inject's own count per channel and class); and the flight is
+// against swarm-inject's own count per channel and class), less at most the
+// datagrams the kernel dropped at it (its own SO_RXQ_OVFL count); and the flight is
 // unaffected: with the injected messages taken back out of the log, every
 // state, pose, command and affine message is bit for bit the one of the same
 // flight without them (lockstep runs are deterministic), so the formation
 // converges as in the clean run, with no collision.
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "bad_input_support.hpp"
@@ -34,6 +37,16 @@ constexpr const char* kDuration = "200";
 const std::vector<std::string> kCompared = {"SENSE", "POSE", "CMD", "AFFINE"};
 
 class BadInputSoak : public FaultTest {};
+
+// Datagrams the kernel dropped at a process because its socket buffer was
+// full, as the process measured them (its exit report, DIR/published/<process>-<n>.json).
+int64_t kernelDropped(const std::string& dir, const std::string& process) {
+  int64_t n = 0;
+  for (const auto& f : std::filesystem::directory_iterator(dir + "/published"))
+    if (f.path().filename().string().rfind(process + "-", 0) == 0)
+      n += systest::readJson(f.path().string()).value("kernel_dropped", int64_t{0});
+  return n;
+}
 
 TEST_F(BadInputSoak, HundredThousandMessagesOnEveryChannelLeaveTheFlightUnchanged) {
   describe("bad input: 100,000 messages",
@@ -89,13 +102,20 @@ TEST_F(BadInputSoak, HundredThousandMessagesOnEveryChannelLeaveTheFlightUnchange
   const FinalCounters clean_counters = finalCounters(clean + "/swarm.lcmlog");
   for (const auto& [process, n] : actualRejections(clean_counters))
     EXPECT_EQ(n, 0) << process << " refuses nothing in a clean flight";
-  int64_t rejected = 0, heard = 0;
+  int64_t rejected = 0, heard = 0, kernel_dropped = 0;
   for (const auto& [process, n] : expected) {
     ASSERT_TRUE(actual.count(process)) << process;
-    EXPECT_EQ(actual.at(process), n) << process << " refused " << actual.at(process) << " of the " << n
-                                     << " injected messages it must refuse";
+    // Every injected message a process reads is refused and counted; one the
+    // kernel dropped before it could be read (a full socket buffer on a busy
+    // machine) is counted there instead, by the process itself.
+    const int64_t dropped = kernelDropped(dir, process);
+    EXPECT_LE(actual.at(process), n) << process << " refused more than the injected messages it hears";
+    EXPECT_GE(actual.at(process), n - dropped) << process << " refused " << actual.at(process) << " of the " << n
+                                               << " injected messages it must refuse (kernel dropped " << dropped
+                                               << " datagrams at it)";
     rejected += actual.at(process);
     heard += n;
+    kernel_dropped += dropped;
   }
   EXPECT_GT(heard, kMessages / 2) << "most messages went to channels a process hears";
   std::cerr << "refused per process: " << describeCounts(actual) << "\n";
@@ -115,8 +135,9 @@ TEST_F(BadInputSoak, HundredThousandMessagesOnEveryChannelLeaveTheFlightUnchange
   EXPECT_EQ(m["collisions"].get<int>(), 0);
   EXPECT_LT(m["formation_error_final_m"].get<double>(), 0.2);
   ASSERT_FALSE(m["convergence_time_s"].is_null());
-  behaviour("No process crashed; every process refused and counted exactly the " + std::to_string(heard) +
-            " injected messages it hears (" + describeCounts(actual) +
+  behaviour("No process crashed; every process refused and counted the injected messages it hears (" +
+            std::to_string(rejected) + " of " + std::to_string(heard) + "; the kernel dropped " +
+            std::to_string(kernel_dropped) + " datagrams at full socket buffers: " + describeCounts(actual) +
             "); the flight is bit for bit the clean flight over its first " + std::to_string(compared) + " ticks (" +
             (diff.empty() ? "identical" : "DIFFERS: " + diff) +
             "), converged at " + faulttest::fmt(m["convergence_time_s"].get<double>()) + " s.");
