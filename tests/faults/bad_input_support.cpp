@@ -112,7 +112,9 @@ int64_t withoutInjected(const std::string& run_log, const std::string& injected_
 }
 
 nlohmann::json report(const std::string& log, const std::string& dir) {
-  const int rc = runTool("swarm-report", {log, "--out", dir}, dir + ".report.txt", 120);
+  // Metrics only (the tests read nothing else): with plots, the report of the
+  // 200 s soak flight did not finish within 120 s on a loaded machine.
+  const int rc = runTool("swarm-report", {log, "--out", dir, "--no-plots"}, dir + ".report.txt", 120);
   if (rc != 0) throw std::runtime_error("swarm-report failed (" + std::to_string(rc) + "): " + readText(dir + ".report.txt"));
   return systest::readJson(dir + "/metrics.json");
 }

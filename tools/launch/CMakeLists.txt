@@ -1,5 +1,5 @@
 add_executable(swarm-launch launch_main.cpp launch_timing.cpp supervisor.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
-                            agent_command.cpp)
+                            agent_command.cpp port_wait.cpp)
 target_link_libraries(swarm-launch PRIVATE swarm_logio swarm_lcm_tools swarm_scenario swarm_dynamics swarm_world swarm_bridge
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS swarm-launch)

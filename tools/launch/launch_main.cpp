@@ -57,6 +57,7 @@
 #include "formation/formation_writer.hpp"
 #include "launch_timing.hpp"
 #include "logger_warmup.hpp"
+#include "port_wait.hpp"
 #include "recorder_check.hpp"
 #include "run_validation.hpp"
 #include "supervisor.hpp"
@@ -67,6 +68,8 @@ using swarm::launch::ExitInfo;
 using swarm::launch::Supervisor;
 
 namespace {
+
+constexpr double kViewStartTimeout_s = 20.0;  // [s wall] swarm-view's start-up, a Python server
 
 struct Options {
   std::string scenario;
@@ -435,6 +438,10 @@ int doMain(int argc, char** argv) {
                           o.out_dir + "/logs/view.log", 15, 5});
       ev.note("info", "swarm-view on http://127.0.0.1:" + std::to_string(*o.view_port) + "/ (log " + o.out_dir +
                           "/logs/view.log)");
+      // The flight starts once the page can be loaded, so that it shows the whole run.
+      if (!swarm::launch::waitForTcpPort(*o.view_port, kViewStartTimeout_s, [&] { return !swarm::bridge::stopRequested(); }))
+        ev.note("warning", "swarm-view did not accept connections within " + std::to_string(int(kViewStartTimeout_s)) +
+                               " s; the run starts without waiting for it");
     } catch (const std::exception& e) {
       ev.note("warning", std::string("swarm-view did not start (the run goes on): ") + e.what());
     }
