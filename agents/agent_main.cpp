@@ -14,6 +14,7 @@
 #include "bridge/process_cli.hpp"
 #include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -27,9 +28,7 @@ int doMain(int argc, char** argv) {
   swarm::bridge::addRealtimeOptions(app, opt.realtime, "SCHED_FIFO priority");
   app.add_flag("--verbose", opt.verbose, "print the role and a summary");
   std::string publish_report;
-  app.add_option("--publish-report", publish_report,
-                 "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "
-                 "(the launcher audits the log with it)");
+  swarm::bridge::addPublishReportOption(app, publish_report);
   CLI11_PARSE(app, argc, argv);
 
   swarm::bridge::installStopHandlers();
@@ -51,11 +50,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-agent: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-agent", 2, doMain, argc, argv); }

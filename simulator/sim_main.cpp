@@ -16,6 +16,7 @@
 #include "bridge/publish_report.hpp"
 #include "bridge/runtime.hpp"
 #include "sim_node.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -31,9 +32,7 @@ int doMain(int argc, char** argv) {
   app.add_flag("--recorder-barrier", opt.recorder_barrier,
                "lockstep: do not start tick k+1 before the recorder (swarm-record --barrier) holds tick k");
   std::string publish_report;
-  app.add_option("--publish-report", publish_report,
-                 "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "
-                 "(the launcher audits the log with it)");
+  swarm::bridge::addPublishReportOption(app, publish_report);
   CLI11_PARSE(app, argc, argv);
 
   swarm::bridge::installStopHandlers();
@@ -52,11 +51,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-sim: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-sim", 2, doMain, argc, argv); }

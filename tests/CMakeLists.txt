@@ -32,7 +32,7 @@ endfunction()
 # SWARM_SKIP_TEST_DIRS: test folders to leave out of a build (a developer
 # working on one part while another folder is mid-change).
 set(SWARM_SKIP_TEST_DIRS "" CACHE STRING "test folders not to build (;-list)")
-foreach(dir common agents formation dynamics world scenario autonomy simulation bridge logio report record render system experiments timing faults fuzz sweep python bench)
+foreach(dir common process agents formation dynamics world scenario autonomy simulation bridge logio report record render system experiments timing faults fuzz sweep python bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND NOT dir IN_LIST SWARM_SKIP_TEST_DIRS)
     add_subdirectory(${dir})
   endif()

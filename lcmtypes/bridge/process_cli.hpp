@@ -31,6 +31,13 @@ inline void addScenarioOptions(CLI::App& app, ScenarioArgs& a) {
                  "(HMAC-SHA256; default: the scenario's security.auth_key_file)");
 }
 
+/// --publish-report FILE: the process's account of what it published (publish_report.hpp).
+inline void addPublishReportOption(CLI::App& app, std::string& path) {
+  app.add_option("--publish-report", path,
+                 "at exit (also on SIGINT/SIGTERM), write what this process published per channel to this JSON file "
+                 "(the launcher audits the log with it)");
+}
+
 /// --fifo, --fifo-priority, --mlock, --cpu.
 inline void addRealtimeOptions(CLI::App& app, RealtimeOptions& rt, const std::string& priority_help) {
   app.add_flag("--fifo", rt.fifo, "SCHED_FIFO when permitted");

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <thread>
 
+#include "child_process.hpp"
 #include "fault_support.hpp"
 #include "run_helpers.hpp"
 
@@ -89,11 +90,9 @@ class NetworkFaults : public FaultTest {
                       std::to_string(f.reorder) + " --stats " + relay_stats + " --ready-file " + ready;
     for (int i = 0; i < kAgents; ++i) cmd += " --ns host-" + std::to_string(i);
     row_["relay_command"] = cmd;
-    const pid_t relay = fork();
-    if (relay == 0) {
-      execl("/bin/bash", "bash", "-c", ("exec " + cmd + " 2>" + dir + "/relay.log").c_str(), nullptr);
-      _exit(127);
-    }
+    swarm::process::SpawnOptions relay_opt;
+    relay_opt.stderr_path = dir + "/relay.log";
+    const pid_t relay = swarm::process::spawn({"bash", "-c", "exec " + cmd}, relay_opt);
     for (int i = 0; i < 200 && !fs::exists(ready); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     EXPECT_TRUE(fs::exists(ready)) << "the relay did not start (see " << dir << "/relay.log)";
     const nlohmann::json m =

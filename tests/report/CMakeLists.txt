@@ -6,7 +6,7 @@
 #   faults  bad input: truncated, corrupt, foreign, empty, missing, garbage counts
 add_library(report_test_support STATIC synthetic_run.cpp test_process.cpp)
 target_include_directories(report_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(report_test_support PUBLIC swarm_logio swarm_render_synth nlohmann_json::nlohmann_json)
+target_link_libraries(report_test_support PUBLIC swarm_process swarm_logio swarm_render_synth nlohmann_json::nlohmann_json)
 
 swarm_add_gtest(NAME report_metrics_test
   SOURCES formation_error_test.cpp series_analysis_test.cpp collision_episodes_test.cpp

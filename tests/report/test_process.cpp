@@ -1,52 +1,34 @@
 #include "test_process.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <thread>
+#include <stdexcept>
+
+#include "child_process.hpp"
 
 namespace swarm::report::testing {
 
 pid_t startProcess(const std::vector<std::string>& argv, const std::string& stdout_path, const std::string& stderr_path) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int out = open(stdout_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int err = open(stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (out >= 0) dup2(out, STDOUT_FILENO);
-    if (err >= 0) dup2(err, STDERR_FILENO);
-    execvp(args[0], args.data());
-    _exit(127);
+  process::SpawnOptions opt;
+  opt.output_path = stdout_path;
+  opt.stderr_path = stderr_path;
+  try {
+    return process::spawn(argv, opt);
+  } catch (const std::runtime_error&) {
+    return -1;
   }
-  return pid;
 }
 
 int waitProcess(pid_t pid, double timeout_s) {
   if (pid <= 0) return -1;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  int status = 0;
-  while (true) {
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) break;
-    if (r < 0 && errno != EINTR) return -1;
-    if (std::chrono::steady_clock::now() > deadline) {
-      kill(pid, SIGKILL);
-      waitpid(pid, &status, 0);
-      return -1;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : -1;
+  if (const auto e = process::waitFor(pid, timeout_s)) return e->shellCode();
+  process::stop(pid, SIGKILL, 0.0);
+  return -1;
 }
 
 int runProcess(const std::vector<std::string>& argv, const std::string& stdout_path, const std::string& stderr_path,

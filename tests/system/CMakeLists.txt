@@ -2,7 +2,7 @@
 # its own private network + PID namespace (tests/netns_run.sh).
 add_library(swarm_systest run_helpers.cpp)
 target_include_directories(swarm_systest PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_systest PUBLIC swarm_logio nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_systest PUBLIC swarm_process swarm_logio nlohmann_json::nlohmann_json)
 target_compile_definitions(swarm_systest PUBLIC
   SWARM_BIN_DIR="${SWARM_BIN_DIR}"
   SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

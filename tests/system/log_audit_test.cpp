@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "bridge/lcm_tools.hpp"
+#include "child_process.hpp"
 #include "run_helpers.hpp"
 
 namespace fs = std::filesystem;
@@ -71,14 +72,7 @@ std::vector<nlohmann::json> events(const std::string& dir) {
 }
 
 // A process that keeps one core busy for as long as it lives.
-pid_t startBusyProcess() {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    volatile uint64_t x = 0;
-    while (true) x = x + 1;
-  }
-  return pid;
-}
+pid_t startBusyProcess() { return swarm::process::spawn({"sh", "-c", "while :; do :; done"}); }
 
 TEST(LogAudit, RecorderThatCannotTakeTheQueueShimStopsTheLaunch) {
   const std::string dir = freshDir("log_audit_refused");
@@ -116,8 +110,7 @@ TEST(LogAudit, PaperSevenLockstepLogCompleteOnEveryChannel) {
   const RunResult r = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", std::to_string(kDuration_s),
                                  "--no-report", "--quiet"},
                                 dir, 170);
-  kill(busy, SIGKILL);
-  waitpid(busy, nullptr, 0);
+  swarm::process::stop(busy, SIGKILL, 0.0);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("log complete"), std::string::npos) << r.output;
 

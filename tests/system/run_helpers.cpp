@@ -1,9 +1,7 @@
 #include "run_helpers.hpp"
 
 #include <dirent.h>
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -13,6 +11,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "child_process.hpp"
 #include "log_reader.hpp"
 
 namespace fs = std::filesystem;
@@ -39,33 +38,14 @@ pid_t startLaunch(const std::vector<std::string>& args, const std::string& out_d
 pid_t startBinary(const std::string& binary, const std::vector<std::string>& args, const std::string& log_path) {
   std::vector<std::string> argv{bin(binary)};
   argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (fd >= 0) {
-      dup2(fd, 1);
-      dup2(fd, 2);
-    }
-    std::vector<char*> a;
-    for (auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    execv(a[0], a.data());
-    _exit(127);
-  }
-  return pid;
+  process::SpawnOptions opt;
+  opt.output_path = log_path;
+  return process::spawn(argv, opt);
 }
 
 int waitChild(pid_t pid, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    int status = 0;
-    const pid_t r = waitpid(pid, &status, WNOHANG);
-    if (r == pid) return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  if (const auto e = process::waitFor(pid, timeout_s)) return e->shellCode();
+  process::stop(pid, SIGKILL, 0.0);
   return -1;
 }
 

@@ -6,5 +6,5 @@ target_include_directories(swarm_fault_table PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_fault_table PUBLIC nlohmann_json::nlohmann_json)
 
 add_executable(swarm-faults faults_main.cpp)
-target_link_libraries(swarm-faults PRIVATE swarm_fault_table CLI11::CLI11)
+target_link_libraries(swarm-faults PRIVATE swarm_process swarm_fault_table CLI11::CLI11)
 install(TARGETS swarm-faults)

@@ -10,9 +10,6 @@
 // Exit code: ctest's (0 when every fault test passed), 1 when there is no row.
 #include <CLI/CLI.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -20,7 +17,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "child_process.hpp"
 #include "fault_table.hpp"
+#include "guarded_main.hpp"
 
 namespace fs = std::filesystem;
 
@@ -36,19 +35,13 @@ int runCtest(const std::vector<std::string>& argv) {
   std::cerr << "swarm-faults:";
   for (const auto& a : argv) std::cerr << " " << a;
   std::cerr << "\n";
-  const pid_t pid = fork();
-  if (pid < 0) return 127;
-  if (pid == 0) {
-    std::vector<char*> a;
-    for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    execvp(a[0], a.data());
-    std::perror("swarm-faults: ctest");
-    _exit(127);
+  try {
+    const swarm::process::Exit e = swarm::process::wait(swarm::process::spawn(argv));
+    return e.shellCode();
+  } catch (const std::runtime_error& e) {
+    std::cerr << "swarm-faults: " << e.what() << "\n";
+    return 127;
   }
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 int doMain(int argc, char** argv) {
@@ -110,11 +103,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-faults: " << e.what() << "\n";
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-faults", 1, doMain, argc, argv); }

@@ -1,12 +1,12 @@
 #include "recorder_check.hpp"
 
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
+
+#include "child_process.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,28 +21,14 @@ std::string realPath(const std::string& p) {
 
 // Output of the dynamic linker's trace of `exe` ("" when it cannot run).
 std::string traceLoadedObjects(const std::string& exe) {
-  int fds[2];
-  if (pipe(fds) != 0) return "";
-  const pid_t pid = fork();
-  if (pid < 0) return "";
-  if (pid == 0) {
-    dup2(fds[1], 1);
-    dup2(fds[1], 2);
-    close(fds[0]);
-    close(fds[1]);
-    setenv("LD_TRACE_LOADED_OBJECTS", "1", 1);
-    unsetenv("LD_PRELOAD");
-    execl(exe.c_str(), exe.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
+  process::SpawnOptions opt;
+  opt.env = {{"LD_TRACE_LOADED_OBJECTS", "1"}};
+  opt.unset_env = {"LD_PRELOAD"};
+  try {
+    return process::runCapturing({exe}, opt);
+  } catch (const std::runtime_error&) {
+    return "";
   }
-  close(fds[1]);
-  std::string out;
-  std::array<char, 4096> buf;
-  for (ssize_t n; (n = read(fds[0], buf.data(), buf.size())) > 0;) out.append(buf.data(), static_cast<size_t>(n));
-  close(fds[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return out;
 }
 
 // The liblcm the dynamic linker resolves for `exe` (real path, "" if none).

@@ -6,6 +6,6 @@ add_library(swarm_netfault_model fault_model.cpp)
 target_include_directories(swarm_netfault_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_executable(swarm-netfault netfault_main.cpp relay.cpp)
-target_link_libraries(swarm-netfault PRIVATE swarm_netfault_model swarm_wire CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(swarm-netfault PRIVATE swarm_process swarm_netfault_model swarm_wire CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS swarm-netfault)
 install(PROGRAMS netns.sh DESTINATION share/swarm/netfault)

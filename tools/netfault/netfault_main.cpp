@@ -14,6 +14,7 @@
 #include <iostream>
 
 #include "relay.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -53,11 +54,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-netfault: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-netfault", 2, doMain, argc, argv); }

@@ -44,6 +44,7 @@
 #include "swarmmsg/sim_tick_t.hpp"
 #include "scan_thinning.hpp"
 #include "tick_decode.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -167,11 +168,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-record: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-record", 2, doMain, argc, argv); }

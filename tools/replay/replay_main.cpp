@@ -14,11 +14,7 @@
 // Run it where LCM multicast works (as root: inside tests/netns_run.sh).
 #include <CLI/CLI.hpp>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -32,42 +28,23 @@
 #include "bridge/channels.hpp"
 #include "bridge/lcm_tools.hpp"
 #include "bridge/runtime.hpp"
+#include "child_process.hpp"
 #include "log_drain.hpp"
 #include "log_reader.hpp"
 #include "paced_player.hpp"
 #include "scenario/scenario.hpp"
 #include "swarmmsg/agent_status_t.hpp"
 #include "swarmmsg/command_t.hpp"
+#include "guarded_main.hpp"
 
-extern char** environ;
 namespace fs = std::filesystem;
 
 namespace {
 
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  std::vector<char*> a;
-  for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-  a.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawnp(&pid, a[0], &fa, nullptr, a.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
-  return pid;
-}
-
+// A child's exit code, or -1 when it had to be killed after timeout_s.
 int waitFor(pid_t pid, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    int st = 0;
-    if (waitpid(pid, &st, WNOHANG) == pid) return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, nullptr, 0);
+  if (const auto e = swarm::process::waitFor(pid, timeout_s)) return e->shellCode();
+  swarm::process::stop(pid, SIGKILL, 0.0);
   return -1;
 }
 
@@ -131,13 +108,17 @@ int doMain(int argc, char** argv) {
   // shim only reaches a logger that loads that liblcm.
   const std::string shim = self_dir + "/libswarm_lcm_queue_shim.so";
   if (!fs::exists(shim)) throw std::runtime_error("no " + shim + " (build swarm_lcm_queue_shim): the logger would drop bursts");
-  setenv("LD_PRELOAD", shim.c_str(), 1);
-  const pid_t logger = spawn({swarm::bridge::lcm_tools::kLogger, "-q", "--lcm-url=" + url, out_log}, out_dir + "/logger.log");
-  unsetenv("LD_PRELOAD");
+  swarm::process::SpawnOptions logger_opt;
+  logger_opt.output_path = out_dir + "/logger.log";
+  logger_opt.env = {{"LD_PRELOAD", shim}};
+  const pid_t logger =
+      swarm::process::spawn({swarm::bridge::lcm_tools::kLogger, "-q", "--lcm-url=" + url, out_log}, logger_opt);
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const pid_t agent = spawn({agent_bin, "--scenario", scenario, "--formation", formation, "--id", std::to_string(id),
-                             "--mode", "lockstep", "--lcm-url", url},
-                            out_dir + "/agent.log");
+  swarm::process::SpawnOptions agent_opt;
+  agent_opt.output_path = out_dir + "/agent.log";
+  const pid_t agent = swarm::process::spawn({agent_bin, "--scenario", scenario, "--formation", formation, "--id",
+                                             std::to_string(id), "--mode", "lockstep", "--lcm-url", url},
+                                            agent_opt);
   // Replay only once the agent says it is subscribed (STATE_READY).
   {
     swarm::bridge::Bus bus(url);
@@ -205,11 +186,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-replay-agent: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-replay-agent", 2, doMain, argc, argv); }

@@ -22,7 +22,7 @@ add_library(swarm_report
   gnuplot_runner.cpp
   report_outputs.cpp)
 target_include_directories(swarm_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_report PUBLIC swarm_common swarm_logio swarm_world swarm_formation Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(swarm_report PUBLIC swarm_process swarm_common swarm_logio swarm_world swarm_formation Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_executable(swarm-report report_main.cpp)
 target_link_libraries(swarm-report PRIVATE swarm_report CLI11::CLI11)

@@ -1,15 +1,15 @@
 #include "gnuplot_runner.hpp"
 
-#include <fcntl.h>
 #include <sched.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <map>
 #include <cstdlib>
+#include <map>
 #include <sstream>
+#include <stdexcept>
+
+#include "child_process.hpp"
 
 namespace swarm::report {
 
@@ -38,36 +38,27 @@ GnuplotResult runGnuplot(const std::string& gnuplot, const std::string& dir, con
   const std::string log = dir + "/gnuplot.log";
   std::map<pid_t, std::string> running;  // pid -> script
   auto waitOne = [&] {
-    int status = 0;
-    pid_t waited = -1;
-    do waited = waitpid(-1, &status, 0);
-    while (waited < 0 && errno == EINTR);  // a stop signal must not orphan a plot
-    const auto it = running.find(waited);
+    const auto done = process::waitAny();
+    const auto it = done ? running.find(done->first) : running.end();
     if (it == running.end()) {  // nothing left to wait for: count what is still listed as failed
       for (const auto& [pid, s] : running) r.failed.push_back(s);
       running.clear();
       return;
     }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) r.failed.push_back(it->second);
+    if (done->second.signaled || done->second.code != 0) r.failed.push_back(it->second);
     running.erase(it);
   };
+  process::SpawnOptions opt;
+  opt.output_path = log;
+  opt.append_output = true;
+  opt.working_dir = dir;
   for (const std::string& s : scripts) {
     while (static_cast<int>(running.size()) >= std::max(1, jobs)) waitOne();
-    const pid_t pid = fork();
-    if (pid == 0) {
-      const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-      if (fd >= 0) {
-        dup2(fd, STDOUT_FILENO);
-        dup2(fd, STDERR_FILENO);
-      }
-      if (chdir(dir.c_str()) != 0) _exit(127);
-      execl(gnuplot.c_str(), "gnuplot", s.c_str(), static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    if (pid < 0)
+    try {
+      running.emplace(process::spawn({gnuplot, s}, opt), s);
+    } catch (const std::runtime_error&) {
       r.failed.push_back(s);
-    else
-      running.emplace(pid, s);
+    }
   }
   while (!running.empty()) waitOne();
   // Failures in the order the scripts were given, whatever order they ended in.

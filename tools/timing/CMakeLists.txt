@@ -16,7 +16,7 @@ add_library(swarm_timing
   timing_run.cpp
   timing_output.cpp)
 target_include_directories(swarm_timing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarm_timing PUBLIC swarm_logio swarm_bridge swarm_scenario swarm_common
+target_link_libraries(swarm_timing PUBLIC swarm_process swarm_logio swarm_bridge swarm_scenario swarm_common
                       nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(swarm-timing timing_main.cpp)

@@ -1,9 +1,6 @@
 #include "launch_run.hpp"
 
-#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -12,27 +9,12 @@
 #include <thread>
 
 #include "bridge/runtime.hpp"
+#include "child_process.hpp"
 
 namespace fs = std::filesystem;
 
 namespace swarm::timing {
 namespace {
-
-pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path) {
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  const int fd = open(log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd >= 0) {
-    dup2(fd, 1);
-    dup2(fd, 2);
-    close(fd);
-  }
-  std::vector<char*> a;
-  for (const auto& s : argv) a.push_back(const_cast<char*>(s.c_str()));
-  a.push_back(nullptr);
-  execv(a[0], a.data());
-  _exit(127);
-}
 
 std::map<std::string, pid_t> readProcesses(const std::string& path) {
   std::map<std::string, pid_t> out;
@@ -71,23 +53,29 @@ LaunchResult runLaunch(const LaunchOptions& opt, double timeout_s) {
   r.launcher_output = opt.out_dir + ".launch.txt";
   r.udp_before = readUdpCounters();
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t launcher = spawn(argv, r.launcher_output);
-  if (launcher < 0) return r;
+  process::SpawnOptions spawn_opt;
+  spawn_opt.output_path = r.launcher_output;
+  pid_t launcher;
+  try {
+    launcher = process::spawn(argv, spawn_opt);
+  } catch (const std::runtime_error& e) {
+    std::ofstream(r.launcher_output) << e.what() << "\n";
+    return r;
+  }
 
   const std::string processes = opt.out_dir + "/processes.json";
   auto next = std::chrono::steady_clock::now();
   constexpr double kDetailPeriodS = 2.0;
   double next_detail_s = kDetailPeriodS;
-  int status = 0;
   while (true) {
-    if (waitpid(launcher, &status, WNOHANG) == launcher) {
-      r.exit_code = WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+    if (const auto e = process::poll(launcher)) {
+      r.exit_code = e->shellCode();
       break;
     }
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (elapsed > timeout_s) {
-      kill(launcher, SIGTERM);
-      waitpid(launcher, &status, 0);
+      // The launcher stops its own children on SIGTERM; give it the time it needs.
+      process::stop(launcher, SIGTERM, 30.0);
       r.exit_code = -2;
       break;
     }

@@ -27,6 +27,7 @@
 
 #include "timing_output.hpp"
 #include "timing_run.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -77,11 +78,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-timing: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-timing", 2, doMain, argc, argv); }

@@ -9,5 +9,5 @@ install(TARGETS swarm-bench-system)
 
 # swarm-bench-summary: tools/swarm-bench's one table from every benchmark's JSON.
 add_executable(swarm-bench-summary summary_main.cpp)
-target_link_libraries(swarm-bench-summary PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(swarm-bench-summary PRIVATE swarm_process nlohmann_json::nlohmann_json CLI11::CLI11)
 install(TARGETS swarm-bench-summary)

@@ -20,6 +20,7 @@
 #include "launch_run.hpp"
 #include "sweep.hpp"
 #include "sweep_table.hpp"
+#include "guarded_main.hpp"
 
 namespace {
 
@@ -60,11 +61,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-bench-system: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-bench-system", 2, doMain, argc, argv); }

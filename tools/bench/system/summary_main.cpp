@@ -20,6 +20,8 @@
 #include <set>
 #include <string>
 
+#include "guarded_main.hpp"
+
 namespace {
 
 using nlohmann::json;
@@ -320,11 +322,4 @@ int doMain(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return doMain(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "swarm-bench-summary: " << e.what() << "\n";
-    return 2;
-  }
-}
+int main(int argc, char** argv) { return swarm::process::guardedMain("swarm-bench-summary", 2, doMain, argc, argv); }
