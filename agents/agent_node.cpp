@@ -8,6 +8,7 @@
 
 #include "bridge/channels.hpp"
 #include "bridge/conversions.hpp"
+#include "bridge/scenario_bus.hpp"
 #include "dynamics/airframe.hpp"
 #include "formation/stress.hpp"
 #include "swarmmsg/agent_status_t.hpp"
@@ -37,19 +38,13 @@ AgentNode::AgentNode(const scenario::ScenarioSpec& spec, int id, const AgentOpti
   // Before LCM starts its reader thread, which inherits the scheduling class
   // and affinity (applied later, it stayed SCHED_OTHER under --fifo).
   realtime_ = bridge::applyRealtime(opt_.realtime);
-  bus_ = std::make_unique<bridge::Bus>(spec_.lcm_url, bridge::ReceivePath::kDirect);
-  if (!spec_.security.auth_key_file.empty()) {
-    std::set<std::string> kinds(spec_.security.signed_kinds.begin(), spec_.security.signed_kinds.end());
-    bus_->enableAuth(std::make_shared<bridge::Authenticator>(
-                         bridge::Authenticator::readKeyFile(spec_.security.auth_key_file), 1, spec_.security.max_age_s),
-                     kinds);
-  }
+  bus_ = bridge::openScenarioBus(spec_, bridge::ReceivePath::kDirect);
 
   // A message from the simulator: the arrival of a newer tick is the time
   // base of a real-time step; any message keeps the simulator alive.
   const auto heard_sim = [this](int64_t newest_before) {
     const int64_t now = bridge::monoNowNs();
-    if (loop_->newestSimTick() > newest_before) newest_arrival_ns_ = now;
+    if (loop_->newestSimTick() > newest_before) clock_->newestTickArrived(now);
     loop_->simHeard(now);
   };
   if (brain.physical()) {
@@ -83,7 +78,8 @@ AgentNode::AgentNode(const scenario::ScenarioSpec& spec, int id, const AgentOpti
                                             [this, j](const swarmmsg::agent_pose_t& m, const bridge::RxInfo&) {
                                               return loop_->onNeighbourPose(j, bridge::fromPoseMsg(m));
                                             });
-  sim_channels_ = {brain.physical() ? bridge::senseChannel(id_) : bridge::kTickChannel};
+  clock_ = makeTickClock(spec_, *loop_, *bus_, {brain.physical() ? bridge::senseChannel(id_) : bridge::kTickChannel},
+                         [this] { maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING); });
   std::vector<std::string> published{bridge::poseChannel(id_), bridge::statusChannel(id_), bridge::kAffineChannel};
   if (brain.physical()) published.push_back(bridge::commandChannel(id_));
   bus_->announce(published);
@@ -102,27 +98,6 @@ void AgentNode::publish(const autonomy::StepMessages& m) {
   if (m.has_command) bus_->publish(bridge::commandChannel(id_), bridge::toCommandMsg(m.command, id_, m.command_utime));
 }
 
-bool AgentNode::waitLockstepInputs(int64_t k) {
-  const int64_t give_up = bridge::monoNowNs() + static_cast<int64_t>(spec_.timing.lockstep_timeout_s * 1e9);
-  while (!bridge::stopRequested() && !loop_->runEnded()) {
-    if (loop_->lockstepReady(k)) return true;
-    if (loop_->newestSimTick() >= k && bridge::monoNowNs() > give_up) {
-      ++barrier_timeouts_;
-      return true;  // go on with what we have; stale neighbours fall back to their targets
-    }
-    if (simLost()) return false;
-    const int64_t slice_ns = static_cast<int64_t>(std::llround(spec_.timing.dt_control_s * 1e9));
-    const auto ready = [&] { return bridge::stopRequested() || loop_->runEnded() || loop_->lockstepReady(k); };
-    // The simulator's tick comes last (it waits for every agent's tick k-1):
-    // until it is in, sleep on its channel only, so the neighbours' poses and
-    // the formation's parameters of k-1 do not wake this loop one by one.
-    if (loop_->newestSimTick() < k) bus_->handleUntilAny(bridge::monoNowNs() + slice_ns, sim_channels_, ready);
-    else bus_->handleUntil(bridge::monoNowNs() + slice_ns, ready);
-    maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING);
-  }
-  return false;
-}
-
 void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   swarmmsg::agent_status_t s{};
   s.utime = bridge::toUtime(loop_->lastComputedTick() < 0 ? 0.0 : loop_->lastComputedTick() * spec_.timing.dt_control_s);
@@ -131,18 +106,19 @@ void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   s.role = static_cast<int8_t>(loop_->brain().actingRole());
   s.state = state;
   s.pid = static_cast<int32_t>(getpid());
-  s.ticks = stats_.ticks;
-  s.deadline_misses = stats_.deadline_misses;
-  s.deadlines_skipped = stats_.deadlines_skipped;
-  s.tick_rate_hz = static_cast<float>(stats_.tickRateHz());
-  s.period_mean_us = static_cast<float>(stats_.period_us.mean());
-  s.period_p99_us = static_cast<float>(stats_.period_us.percentile(0.99));
-  s.period_max_us = static_cast<float>(stats_.period_us.max());
-  s.lateness_p50_us = static_cast<float>(stats_.lateness_us.percentile(0.5));
-  s.lateness_p99_us = static_cast<float>(stats_.lateness_us.percentile(0.99));
-  s.lateness_max_us = static_cast<float>(stats_.lateness_us.max());
-  s.compute_mean_us = static_cast<float>(stats_.compute_us.mean());
-  s.compute_max_us = static_cast<float>(stats_.compute_us.max());
+  const LoopStats& st = clock_->stats();
+  s.ticks = st.ticks;
+  s.deadline_misses = st.deadline_misses;
+  s.deadlines_skipped = st.deadlines_skipped;
+  s.tick_rate_hz = static_cast<float>(st.tickRateHz());
+  s.period_mean_us = static_cast<float>(st.period_us.mean());
+  s.period_p99_us = static_cast<float>(st.period_us.percentile(0.99));
+  s.period_max_us = static_cast<float>(st.period_us.max());
+  s.lateness_p50_us = static_cast<float>(st.lateness_us.percentile(0.5));
+  s.lateness_p99_us = static_cast<float>(st.lateness_us.percentile(0.99));
+  s.lateness_max_us = static_cast<float>(st.lateness_us.max());
+  s.compute_mean_us = static_cast<float>(st.compute_us.mean());
+  s.compute_max_us = static_cast<float>(st.compute_us.max());
   const bridge::BusCounters& c = bus_->counters();
   s.msgs_received = c.received;
   s.msgs_sent = c.sent + 1;  // this status message included
@@ -152,7 +128,7 @@ void AgentNode::publishStatus(int8_t state, const std::string& detail) {
   s.msgs_lost = poses.lost;
   s.msgs_late = poses.late;
   s.msgs_duplicate = poses.duplicate;
-  s.barrier_timeouts = barrier_timeouts_;
+  s.barrier_timeouts = clock_->barrierTimeouts();
   s.stale_neighbours = loop_->staleNeighbours();
   s.detail = detail;
   bus_->publish(bridge::statusChannel(id_), s);
@@ -174,31 +150,12 @@ int AgentNode::run() {
     publishStatus(swarmmsg::agent_status_t::STATE_READY, rt);
     bus_->handleUntil(bridge::monoNowNs() + kStatusPeriodNs, [&] { return bridge::stopRequested() || loop_->newestSimTick() >= 0; });
   }
-  const int64_t period_ns = static_cast<int64_t>(std::llround(spec_.timing.dt_control_s * 1e9));
-  int64_t deadline = bridge::monoNowNs();
   int64_t sim_lost_since = -1;
   int rc = 0;
   while (!bridge::stopRequested() && !loop_->runEnded()) {
-    int64_t k = -1;
-    int64_t wake = 0;
-    if (spec_.lockstep) {
-      const int64_t next = std::max(loop_->lastComputedTick() + 1, loop_->newestSimTick());
-      if (!waitLockstepInputs(next)) {
-        if (loop_->runEnded() || bridge::stopRequested()) break;
-      } else {
-        k = next;
-        deadline = bridge::monoNowNs();
-      }
-      wake = bridge::monoNowNs();
-    } else {
-      bridge::sleepUntilMono(deadline);
-      wake = bridge::monoNowNs();
-      bus_->drain();
-      // Real time: compute every period with the newest data, as an agent on
-      // real hardware would; a period without new simulator data is counted.
-      k = loop_->newestSimTick();
-      if (k >= 0 && k <= loop_->lastComputedTick()) ++stale_inputs_;
-    }
+    const TickClock::Tick tick = clock_->next();
+    const int64_t k = tick.k;
+    if (spec_.lockstep && k < 0 && (loop_->runEnded() || bridge::stopRequested())) break;
     // The simulator is gone: stop commanding, report, and exit if it stays away.
     if (simLost()) {
       if (sim_lost_since < 0) {
@@ -213,8 +170,7 @@ int AgentNode::run() {
         rc = 3;
         break;
       }
-      if (spec_.lockstep) bus_->handleUntil(bridge::monoNowNs() + period_ns);
-      else deadline += period_ns;
+      clock_->idle(nullptr);
       continue;
     }
     if (sim_lost_since >= 0) {
@@ -229,24 +185,14 @@ int AgentNode::run() {
       // A pilot restarted mid-run listens before its first step, so that it
       // joins a formation a successor already flies (brain: first step with
       // foreign parameters -> leader) instead of splitting it.
-      if (spec_.lockstep) bus_->handleUntil(bridge::monoNowNs() + period_ns, [&] { return loop_->haveAffine(); });
-      else deadline += period_ns;
+      clock_->idle([&] { return loop_->haveAffine(); });
       continue;
     }
     if (k >= 0) {
-      // Time of this step: the newest data's, plus (real time) how long ago it
-      // arrived, so time advances every period even without new data.
-      double t = k * spec_.timing.dt_control_s;
-      if (!spec_.lockstep)
-        t += std::clamp((bridge::monoNowNs() - newest_arrival_ns_) * 1e-9, 0.0, 2 * spec_.timing.dt_control_s);
-      publish(loop_->step(k, t, !simLost()));
+      publish(loop_->step(k, clock_->stepTime(k), !simLost()));
       reportChanges(k);
     }
-    const int64_t done = bridge::monoNowNs();
-    // After an overrun the loop skips the periods already over rather than
-    // bursting; LoopStats counts each of them as a miss.
-    if (spec_.lockstep) stats_.recordUnpaced(wake, done);
-    else deadline = stats_.recordPeriodic(deadline, wake, done, period_ns);
+    clock_->stepDone(tick.wake_ns, bridge::monoNowNs());
     maybeStatus(swarmmsg::agent_status_t::STATE_RUNNING);
   }
   // The neighbours' last poses may still be on the way (a reordering link
@@ -257,10 +203,11 @@ int AgentNode::run() {
   publishStatus(swarmmsg::agent_status_t::STATE_DONE,
                 rc == 3 ? "simulator lost" : (loop_->runEnded() ? "run ended" : "stopped by signal"));
   if (opt_.verbose || rc != 0)
-    std::cerr << "swarm-agent " << id_ << ": " << stats_.ticks << " ticks, " << stats_.deadline_misses
-              << " deadline misses (" << stats_.deadlines_skipped << " periods skipped), "
-              << bus_->counters().rejectedTotal() << " messages rejected, " << loop_->neighbourPoseCounts().lost << " lost, "
-              << barrier_timeouts_ << " barrier timeouts\n";
+    std::cerr << "swarm-agent " << id_ << ": " << clock_->stats().ticks << " ticks, " << clock_->stats().deadline_misses
+              << " deadline misses (" << clock_->stats().deadlines_skipped << " periods skipped), "
+              << clock_->staleInputs() << " periods without new simulator data, " << bus_->counters().rejectedTotal()
+              << " messages rejected, " << loop_->neighbourPoseCounts().lost << " lost, " << clock_->barrierTimeouts()
+              << " barrier timeouts\n";
   if (rc == 0 && bridge::stopRequested() && !loop_->runEnded()) rc = 130;
   return rc;
 }

@@ -7,10 +7,8 @@
 // Writes: SWARM_POSE_<id>, SWARM_CMD_<id> (physical), SWARM_AFFINE (the
 //         acting pilot), SWARM_STATUS_<id> (10 Hz).
 //
-// Two clocks, one code path: in lockstep a tick starts when the simulator's
-// data for tick k and the neighbours' poses of tick k-1 are in (or a timeout,
-// counted); in real time a tick starts on an absolute 100 Hz deadline
-// (clock_nanosleep TIMER_ABSTIME) with the newest data. Then the same step.
+// Two clocks, one code path: the TickClock (tick_clock.hpp) says when a step
+// runs and what time it sees, lockstep or real time; the step is the same.
 //
 // Faults: the simulator counts as lost when it has been silent for
 // sim_lost_timeout_s less three control periods (the loop checks once a
@@ -30,7 +28,7 @@
 #include "autonomy/agent_loop.hpp"
 #include "bridge/bus.hpp"
 #include "bridge/runtime.hpp"
-#include "loop_stats.hpp"
+#include "tick_clock.hpp"
 #include "scenario/scenario.hpp"
 
 namespace swarm::agent {
@@ -56,7 +54,6 @@ class AgentNode {
   void publish(const autonomy::StepMessages& m);
 
  private:
-  bool waitLockstepInputs(int64_t k);
   void publishStatus(int8_t state, const std::string& detail);
   void maybeStatus(int8_t state);
   bool simLost() const { return loop_->simLost(bridge::monoNowNs()); }
@@ -69,10 +66,7 @@ class AgentNode {
   std::unique_ptr<autonomy::AgentLoop> loop_;
   std::string realtime_;  // what applyRealtime put in effect
   std::unique_ptr<bridge::Bus> bus_;
-  std::vector<std::string> sim_channels_;  // the simulator's message that starts a tick for this agent
-  int64_t newest_arrival_ns_ = 0;   // CLOCK_MONOTONIC when the newest simulator tick arrived
-  int64_t barrier_timeouts_ = 0, stale_inputs_ = 0;
-  LoopStats stats_;
+  std::unique_ptr<TickClock> clock_;  // when steps run: lockstep or real time (tick_clock.hpp)
   int64_t last_status_ns_ = 0;
   int8_t last_state_ = -1;
 };

@@ -1,11 +1,12 @@
 // The simulator process's node: owns the fleet and the bus and runs the
-// control-tick loop in one of two clocks with one code path.
+// control-tick loop in one of two clocks with one code path (sim_clock.hpp).
 //
-//   lockstep  publish tick k, wait until every live physical agent's command
-//             for tick k has arrived (or a timeout, counted), and with
-//             --recorder-barrier until the recorder's log holds the tick and
-//             those answers (swarm-record), integrate 10 ms, k+1.
-//             Deterministic; as fast as the processes allow.
+//   lockstep  publish tick k, wait until every live agent's answer to tick k
+//             has arrived (a physical drone's command, a virtual leader's
+//             pose; or a timeout, counted), and with --recorder-barrier until
+//             the recorder's log holds the tick and those answers
+//             (recorder_barrier.hpp), integrate 10 ms, k+1. Deterministic; as
+//             fast as the processes allow.
 //   realtime  publish tick k at t0 + k dt on the wall clock, integrate each
 //             1 ms physics step on its own wall deadline, applying commands as
 //             they arrive.
@@ -25,6 +26,8 @@
 #include "bridge/bus.hpp"
 #include "bridge/runtime.hpp"
 #include "command_latency.hpp"
+#include "recorder_barrier.hpp"
+#include "sim_clock.hpp"
 #include "common/histogram.hpp"
 #include "scenario/scenario.hpp"
 #include "simulation/sim_core.hpp"
@@ -32,7 +35,6 @@
 #include "swarmmsg/agent_status_t.hpp"
 #include "swarmmsg/command_t.hpp"
 #include "swarmmsg/drone_sense_t.hpp"
-#include "swarmmsg/recorder_ack_t.hpp"
 
 namespace swarm::sim {
 
@@ -58,30 +60,16 @@ class SimNode {
   simulation::SimCore& core() { return *core_; }
 
  private:
-  // What the recorder's log holds (recorder_ack_t), when it is in the barrier.
-  struct RecorderTrack {
-    bool heard = false;
-    bool live = true;                // the barrier waits for it
-    int misses = 0;                  // consecutive barrier timeouts
-    int64_t sim_tick = -1;
-    std::map<int, int64_t> answered;
-  };
-
   void onCommand(const swarmmsg::command_t& m, const bridge::RxInfo& rx);
   void publishRejoined(int id);
-  void onStatus(const swarmmsg::agent_status_t& m, const bridge::RxInfo& rx);
   /// A virtual agent's pose (lockstep barrier); false when refused (other id, non-finite, stale or replayed).
   bool onVirtualPose(const swarmmsg::agent_pose_t& m, const bridge::RxInfo& rx);
-  void onRecorderAck(const swarmmsg::recorder_ack_t& m);
-  /// The log holds tick k and every answer to it that this node holds.
-  bool recorderHolds(int64_t k) const;
   bool waitForAgents();
   void publishTick(int64_t k, double t_s, bool running);
   void publishRunEnd(int64_t k, double t_s, bool interrupted);
   void lockstepBarrier(int64_t k, double t_s);
   void publishEvents(int64_t k, double t_s);
   void publishSimStatus(int64_t k, double t_s);
-  void heartbeatIfQuiet(int64_t k, double t_s);
   std::string chooseWorldPath();
 
   const scenario::ScenarioSpec spec_;
@@ -90,15 +78,12 @@ class SimNode {
   std::unique_ptr<simulation::SimCore> core_;
   std::unique_ptr<bridge::Bus> bus_;
   std::string world_path_;
-  std::optional<RecorderTrack> recorder_;  // set with --recorder-barrier in lockstep
+  std::optional<RecorderBarrier> recorder_;  // set with --recorder-barrier in lockstep
+  std::unique_ptr<SimClock> clock_;          // when ticks and physics steps run (sim_clock.hpp)
   std::vector<simulation::FleetEvent> events_;
   // counters
-  int64_t recorder_timeouts_ = 0;
   Histogram tick_cost_us_;
-  Histogram tick_late_us_;           // real time: start of each tick's publication after its deadline
-  int64_t ticks_overrun_ = 0;
   std::unique_ptr<CommandLatency> latency_;
-  int64_t start_wall_ns_ = 0;
   int64_t last_publish_wall_ns_ = 0;
   // scratch buffers reused every tick
   simulation::DroneSense sense_;

@@ -19,3 +19,8 @@ target_link_libraries(swarm_bridge PUBLIC swarm_wire swarm_lcmtypes PkgConfig::L
 add_library(swarm_conversions conversions.cpp)
 target_include_directories(swarm_conversions PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(swarm_conversions PUBLIC swarm_lcmtypes swarm_autonomy swarm_simulation swarm_scenario)
+
+# The bus of a scenario's process: the scenario's URL and signing (the one
+# place `security:` becomes an Authenticator).
+add_library(swarm_scenario_bus scenario_bus.cpp)
+target_link_libraries(swarm_scenario_bus PUBLIC swarm_bridge swarm_scenario)

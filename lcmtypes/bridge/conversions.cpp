@@ -132,6 +132,48 @@ swarmmsg::sim_event_t toEventMsg(const simulation::FleetEvent& e, int64_t tick, 
   return m;
 }
 
+swarmmsg::sim_tick_t toTickMsg(int64_t tick, double t_s, int64_t wall_utime, double dt_control_s, bool lockstep,
+                               bool running) {
+  swarmmsg::sim_tick_t m{};
+  m.utime = toUtime(t_s);
+  m.tick = tick;
+  m.wall_utime = wall_utime;
+  m.dt_control_us = static_cast<int32_t>(std::lround(dt_control_s * 1e6));
+  m.lockstep = lockstep ? 1 : 0;
+  m.running = running ? 1 : 0;
+  return m;
+}
+
+swarmmsg::sim_event_t toAgentLostEvent(const simulation::SimCore::LostAgent& a, int64_t tick, double t_s,
+                                       double lockstep_timeout_s) {
+  swarmmsg::sim_event_t m{};
+  m.utime = toUtime(t_s);
+  m.tick = tick;
+  m.kind = swarmmsg::sim_event_t::KIND_AGENT_LOST;
+  m.drone_id = a.id;
+  m.value = a.misses * lockstep_timeout_s;
+  m.detail = std::string(a.physical ? "no command" : "no pose") + " for " + std::to_string(a.misses) +
+             " ticks: no longer waiting for it";
+  return m;
+}
+
+swarmmsg::sim_event_t toAgentRejoinedEvent(int id, int64_t tick, double t_s) {
+  simulation::FleetEvent e{simulation::FleetEvent::Kind::CommandResumed, id};
+  e.detail = "agent rejoined the lockstep barrier";
+  swarmmsg::sim_event_t m = toEventMsg(e, tick, t_s);
+  m.kind = swarmmsg::sim_event_t::KIND_AGENT_REJOINED;
+  return m;
+}
+
+swarmmsg::sim_event_t toRunEndEvent(int64_t tick, double t_s, bool interrupted) {
+  swarmmsg::sim_event_t m{};
+  m.utime = toUtime(t_s);
+  m.tick = tick;
+  m.kind = swarmmsg::sim_event_t::KIND_RUN_END;
+  m.detail = interrupted ? "stopped by signal" : "duration reached";
+  return m;
+}
+
 bool fromSenseMsg(const swarmmsg::drone_sense_t& m, simulation::DroneSense& out) {
   const swarmmsg::drone_state_t& st = m.state;
   const swarmmsg::range_scan_t& sc = m.scan;

@@ -101,10 +101,10 @@ swarm_add_fuzzer(NAME fuzz_log SOURCES ${SWARM_FUZZ_DIR}/fuzz_log.cpp LIBS swarm
 swarm_add_fuzzer(NAME fuzz_config SOURCES ${SWARM_FUZZ_DIR}/fuzz_config.cpp
                  LIBS swarm_scenario swarm_formation swarm_dynamics swarm_world swarm_common)
 swarm_add_fuzzer(NAME fuzz_agent SOURCES ${SWARM_FUZZ_DIR}/fuzz_agent.cpp ${SWARM_FUZZ_AGENT_SOURCES}
-                 LIBS swarm_autonomy swarm_scenario swarm_bridge swarm_conversions INCLUDES ${SWARM_FUZZ_REPO}/agents
+                 LIBS swarm_autonomy swarm_scenario swarm_bridge swarm_scenario_bus swarm_conversions INCLUDES ${SWARM_FUZZ_REPO}/agents
                  ${SWARM_FUZZ_REPO}/simulator)
 swarm_add_fuzzer(NAME fuzz_sim SOURCES ${SWARM_FUZZ_DIR}/fuzz_sim.cpp ${SWARM_FUZZ_SIM_SOURCES}
-                 LIBS swarm_simulation swarm_scenario swarm_bridge swarm_conversions INCLUDES ${SWARM_FUZZ_REPO}/simulator
+                 LIBS swarm_simulation swarm_scenario swarm_bridge swarm_scenario_bus swarm_conversions INCLUDES ${SWARM_FUZZ_REPO}/simulator
                  ${SWARM_FUZZ_REPO}/agents)
 
 # The seed corpora are made by this tool from the shipped configs and
