@@ -195,6 +195,95 @@ std::vector<int> ScenarioSpec::allIds() const {
   return out;
 }
 
+namespace {
+
+void loadScale(const Node& sc, Scale& scale) {
+  scale.enabled = true;
+  scale.generator = sc.getEnum("generator", {"grid2d", "lattice3d"}, scale.generator);
+  scale.spacing_m = sc.getPositive("spacing_m", scale.spacing_m);
+  scale.start_jitter_m = sc.getNonNegative("start_jitter_m", scale.start_jitter_m);
+  scale.default_agents = static_cast<int>(sc.getInt("default_agents", 9));
+  scale.leader_spacing = static_cast<int>(sc.getInt("leader_spacing", 0));
+  if (scale.leader_spacing < 0) sc.fail("leader_spacing", "must be >= 0");
+}
+
+// The formation from its generator (a scale: section, --agents N): its
+// formation, pilot, virtual leaders and start positions.
+void generateFormation(const Node& n, int agents, ScenarioSpec& s) {
+  Lattice lat;
+  try {
+    lat = generateLattice(s.scale.generator, agents, s.scale.spacing_m, s.scale.start_jitter_m, s.seed,
+                          s.scale.leader_spacing);
+  } catch (const std::invalid_argument& e) {
+    n.fail("scale", e.what());
+  }
+  s.formation = lat.formation;
+  s.formation_path = "";
+  s.roles.pilot_id = lat.pilot_id;
+  s.roles.virtual_ids = lat.virtual_ids;
+  s.start_positions = lat.start_positions;
+  if (n.has("formation")) (void)n.getString("formation");  // replaced by the generated one
+}
+
+// The sections that only set numbers: disturbance, metrics, faults, security.
+void loadSettings(const Node& n, ScenarioSpec& s) {
+  if (n.has("disturbance")) {
+    const Node d = n.child("disturbance");
+    s.disturbance.max_force_N = d.getNonNegative("max_force_N", s.disturbance.max_force_N);
+    s.disturbance.period_s = d.getPositive("period_s", s.disturbance.period_s);
+  }
+  if (n.has("metrics")) {
+    const Node m = n.child("metrics");
+    s.metrics.tolerance_m = m.getPositive("tolerance_m", s.metrics.tolerance_m);
+    s.metrics.hold_s = m.getNonNegative("hold_s", s.metrics.hold_s);
+    s.metrics.clearance_margin_m = m.getNonNegative("clearance_margin_m", s.metrics.clearance_margin_m);
+  }
+  if (n.has("faults")) {
+    const Node f = n.child("faults");
+    s.faults.restart_dead_agents = f.getEnum("on_agent_death", {"restart", "continue"}, "restart") == "restart";
+    s.faults.restart_delay_s = f.getNonNegative("restart_delay_s", s.faults.restart_delay_s);
+  }
+  if (n.has("security")) {
+    const Node sec = n.child("security");
+    const std::string key = sec.getString("auth_key_file", "");
+    if (!key.empty()) {
+      s.security.auth_key_file = sec.resolvePath(key);
+      checkFileExists(sec, "auth_key_file", s.security.auth_key_file);
+    }
+    s.security.max_age_s = sec.getPositive("max_age_s", s.security.max_age_s);
+  }
+}
+
+// What the command line overrides (the processes get the launcher's choices).
+void applyOverrides(const std::string& path, const LoadOptions& opt, ScenarioSpec& s) {
+  if (opt.formation_path) {
+    formation::FormationSpec f = formation::loadFormationFile(*opt.formation_path);
+    const bool same = f.numAgents() == s.formation.numAgents() && f.dimension == s.formation.dimension &&
+                      f.leader_ids == s.formation.leader_ids && f.edges == s.formation.edges;
+    if (!same)
+      throw ConfigError(*opt.formation_path, "formation",
+                        "does not describe the scenario's formation (agents, dimension, leaders or edges differ)");
+    for (size_t i = 0; i < f.nominal.size(); ++i)
+      if ((f.nominal[i] - s.formation.nominal[i]).norm() > 1e-9)
+        throw ConfigError(*opt.formation_path, "formation.nominal", "differs from the scenario's formation");
+    s.formation = f;
+    s.formation_path = *opt.formation_path;
+  }
+  if (opt.mode) s.lockstep = *opt.mode == "lockstep";
+  if (opt.duration_s) {
+    if (!(*opt.duration_s > 0)) throw ConfigError(path, "duration", "--duration must be > 0");
+    s.duration_s = *opt.duration_s;
+  }
+  if (opt.lcm_url) s.lcm_url = *opt.lcm_url;
+  if (opt.auth_key_file) {
+    if (!std::filesystem::is_regular_file(*opt.auth_key_file))
+      throw ConfigError(*opt.auth_key_file, "--auth-key", "no such key file");
+    s.security.auth_key_file = *opt.auth_key_file;
+  }
+}
+
+}  // namespace
+
 ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   const Node root = Node::loadFile(path);
   const Node n = root.child("scenario");
@@ -208,34 +297,12 @@ ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   s.lockstep = n.getEnum("mode", {"lockstep", "realtime"}, "lockstep") == "lockstep";
   if (n.has("timing")) loadTiming(n.child("timing"), s.timing);
 
-  if (n.has("scale")) {
-    const Node sc = n.child("scale");
-    s.scale.enabled = true;
-    s.scale.generator = sc.getEnum("generator", {"grid2d", "lattice3d"}, s.scale.generator);
-    s.scale.spacing_m = sc.getPositive("spacing_m", s.scale.spacing_m);
-    s.scale.start_jitter_m = sc.getNonNegative("start_jitter_m", s.scale.start_jitter_m);
-    s.scale.default_agents = static_cast<int>(sc.getInt("default_agents", 9));
-    s.scale.leader_spacing = static_cast<int>(sc.getInt("leader_spacing", 0));
-    if (s.scale.leader_spacing < 0) sc.fail("leader_spacing", "must be >= 0");
-  }
+  if (n.has("scale")) loadScale(n.child("scale"), s.scale);
   const bool generated = s.scale.enabled && (opt.agents || !n.has("formation"));
   if (opt.agents && !s.scale.enabled)
     n.fail("", "--agents needs a 'scale:' section in the scenario (this formation has a fixed size)");
   if (generated) {
-    const int agents = opt.agents.value_or(s.scale.default_agents);
-    Lattice lat;
-    try {
-      lat = generateLattice(s.scale.generator, agents, s.scale.spacing_m, s.scale.start_jitter_m, s.seed,
-                            s.scale.leader_spacing);
-    } catch (const std::invalid_argument& e) {
-      n.fail("scale", e.what());
-    }
-    s.formation = lat.formation;
-    s.formation_path = "";
-    s.roles.pilot_id = lat.pilot_id;
-    s.roles.virtual_ids = lat.virtual_ids;
-    s.start_positions = lat.start_positions;
-    if (n.has("formation")) (void)n.getString("formation");  // replaced by the generated one
+    generateFormation(n, opt.agents.value_or(s.scale.default_agents), s);
   } else {
     s.formation_path = n.resolvePath(n.getString("formation"));
     checkFileExists(n, "formation", s.formation_path);
@@ -265,57 +332,9 @@ ScenarioSpec loadScenario(const std::string& path, const LoadOptions& opt) {
   loadMission(n.child("mission"), s);
   if (n.has("control")) loadControl(n.child("control"), s);
   if (n.has("sensor")) s.sensor = world::loadSensor(n.child("sensor"));
-  if (n.has("disturbance")) {
-    const Node d = n.child("disturbance");
-    s.disturbance.max_force_N = d.getNonNegative("max_force_N", s.disturbance.max_force_N);
-    s.disturbance.period_s = d.getPositive("period_s", s.disturbance.period_s);
-  }
-  if (n.has("metrics")) {
-    const Node m = n.child("metrics");
-    s.metrics.tolerance_m = m.getPositive("tolerance_m", s.metrics.tolerance_m);
-    s.metrics.hold_s = m.getNonNegative("hold_s", s.metrics.hold_s);
-    s.metrics.clearance_margin_m = m.getNonNegative("clearance_margin_m", s.metrics.clearance_margin_m);
-  }
-  if (n.has("faults")) {
-    const Node f = n.child("faults");
-    s.faults.restart_dead_agents = f.getEnum("on_agent_death", {"restart", "continue"}, "restart") == "restart";
-    s.faults.restart_delay_s = f.getNonNegative("restart_delay_s", s.faults.restart_delay_s);
-  }
-  if (n.has("security")) {
-    const Node sec = n.child("security");
-    const std::string key = sec.getString("auth_key_file", "");
-    if (!key.empty()) {
-      s.security.auth_key_file = sec.resolvePath(key);
-      checkFileExists(sec, "auth_key_file", s.security.auth_key_file);
-    }
-    s.security.max_age_s = sec.getPositive("max_age_s", s.security.max_age_s);
-  }
+  loadSettings(n, s);
   root.finish();
-
-  if (opt.formation_path) {
-    formation::FormationSpec f = formation::loadFormationFile(*opt.formation_path);
-    const bool same = f.numAgents() == s.formation.numAgents() && f.dimension == s.formation.dimension &&
-                      f.leader_ids == s.formation.leader_ids && f.edges == s.formation.edges;
-    if (!same)
-      throw ConfigError(*opt.formation_path, "formation",
-                        "does not describe the scenario's formation (agents, dimension, leaders or edges differ)");
-    for (size_t i = 0; i < f.nominal.size(); ++i)
-      if ((f.nominal[i] - s.formation.nominal[i]).norm() > 1e-9)
-        throw ConfigError(*opt.formation_path, "formation.nominal", "differs from the scenario's formation");
-    s.formation = f;
-    s.formation_path = *opt.formation_path;
-  }
-  if (opt.mode) s.lockstep = *opt.mode == "lockstep";
-  if (opt.duration_s) {
-    if (!(*opt.duration_s > 0)) throw ConfigError(path, "duration", "--duration must be > 0");
-    s.duration_s = *opt.duration_s;
-  }
-  if (opt.lcm_url) s.lcm_url = *opt.lcm_url;
-  if (opt.auth_key_file) {
-    if (!std::filesystem::is_regular_file(*opt.auth_key_file))
-      throw ConfigError(*opt.auth_key_file, "--auth-key", "no such key file");
-    s.security.auth_key_file = *opt.auth_key_file;
-  }
+  applyOverrides(path, opt, s);
   return s;
 }
 

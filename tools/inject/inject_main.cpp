@@ -19,110 +19,25 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <deque>
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
-#include <unordered_set>
 
 #include "bad_messages.hpp"
 #include "bridge/auth.hpp"
 #include "bridge/channels.hpp"
 #include "bridge/load_scenario.hpp"
-#include "bridge/message_checks.hpp"
 #include "bridge/runtime.hpp"
+#include "injector_listener.hpp"
 #include "log_reader.hpp"
-#include "message_fields.hpp"
 #include "scenario/scenario.hpp"
-#include "swarmmsg/signed_envelope_t.hpp"
-#include "swarmmsg/sim_tick_t.hpp"
 
 namespace {
 
 using swarm::inject::BadClass;
-using swarm::inject::Captured;
-
-constexpr size_t kHistory = 64;         // captured messages kept per channel for replays
-constexpr int64_t kHistoryEveryTicks = 5;
-
-uint64_t fingerprint(const std::string& channel, const void* data, size_t size) {
-  uint64_t h = 1469598103934665603ULL;  // FNV-1a
-  auto mix = [&](const uint8_t* p, size_t n) {
-    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 1099511628211ULL;
-  };
-  mix(reinterpret_cast<const uint8_t*>(channel.data()), channel.size());
-  mix(static_cast<const uint8_t*>(data), size);
-  return h;
-}
-
-struct ChannelState {
-  std::optional<Captured> fresh;
-  std::vector<Captured> history;
-  int64_t last_history_tick = -1000;
-};
-
-class Injector {
- public:
-  Injector(lcm::LCM& lcm, std::vector<std::string> targets, std::set<std::string> signed_kinds)
-      : lcm_(lcm), targets_(std::move(targets)), signed_kinds_(std::move(signed_kinds)) {
-    std::set<std::string> listen(targets_.begin(), targets_.end());
-    listen.insert(swarm::bridge::kTickChannel);
-    for (const auto& ch : listen) {
-      lcm::Subscription* s = lcm_.subscribe(ch, &Injector::onMessage, this);
-      if (s) s->setQueueCapacity(16384);
-    }
-  }
-
-  void onMessage(const lcm::ReceiveBuffer* rb, const std::string& channel) {
-    if (sent_.count(fingerprint(channel, rb->data, rb->data_size))) return;  // our own, looped back
-    const auto* data = static_cast<const uint8_t*>(rb->data);
-    std::vector<uint8_t> bytes(data, data + rb->data_size);
-    if (channel == swarm::bridge::kTickChannel) {
-      swarmmsg::sim_tick_t t;
-      if (swarm::inject::decodeExact(bytes, t) && swarm::bridge::malformedReason(t, channel) == nullptr) {
-        now_tick_ = std::max(now_tick_, t.tick);
-        ++ticks_seen_;
-        if (!t.running) run_ended_ = true;
-      }
-    }
-    Captured c;
-    c.bytes = bytes;
-    c.payload = bytes;
-    c.seen_at_tick = now_tick_;
-    if (signed_kinds_.count(swarm::bridge::channelKind(channel))) {
-      swarmmsg::signed_envelope_t env;
-      if (!swarm::inject::decodeExact(bytes, env)) return;
-      c.payload = env.payload;
-    }
-    ChannelState& st = channels_[channel];
-    if (now_tick_ - st.last_history_tick >= kHistoryEveryTicks) {
-      st.history.push_back(c);
-      if (st.history.size() > kHistory) st.history.erase(st.history.begin());
-      st.last_history_tick = now_tick_;
-    }
-    st.fresh = std::move(c);
-  }
-
-  void noteSent(const std::string& channel, const std::vector<uint8_t>& bytes) {
-    sent_.insert(fingerprint(channel, bytes.data(), bytes.size()));
-  }
-
-  ChannelState& state(const std::string& channel) { return channels_[channel]; }
-  int64_t nowTick() const { return now_tick_; }
-  int64_t ticksSeen() const { return ticks_seen_; }
-  bool runEnded() const { return run_ended_; }
-  const std::vector<std::string>& targets() const { return targets_; }
-
- private:
-  lcm::LCM& lcm_;
-  std::vector<std::string> targets_;
-  std::set<std::string> signed_kinds_;
-  std::map<std::string, ChannelState> channels_;
-  std::unordered_set<uint64_t> sent_;
-  int64_t now_tick_ = -1, ticks_seen_ = 0;
-  bool run_ended_ = false;
-};
+using swarm::inject::Injector;
 
 // Every channel of the scenario, or those of the listed kinds (or exact
 // names), restricted to `ids` for per-drone channels when given.
@@ -153,7 +68,7 @@ std::vector<std::string> targetChannels(const swarm::scenario::ScenarioSpec& spe
   return out;
 }
 
-int doMain(int argc, char** argv) {
+struct InjectOptions {
   std::string scenario_path, lcm_url, summary_path, record_path, forge_key_file;
   std::vector<std::string> channel_sel, class_names;
   std::vector<int> ids;
@@ -162,48 +77,47 @@ int doMain(int argc, char** argv) {
   uint64_t seed = 1;
   size_t max_huge = 262144;
   bool verbose = false, quiet = false;
+};
 
-  CLI::App app{"swarm-inject: publishes random and mutated messages onto a running swarm's channels."};
-  app.add_option("--scenario", scenario_path, "scenario YAML (ids, roles, LCM URL, signing)")->required();
-  app.add_option("--lcm-url", lcm_url, "LCM URL (default: the scenario's)");
-  app.add_option("--channels", channel_sel,
+void addOptions(CLI::App& app, InjectOptions& o) {
+  app.add_option("--scenario", o.scenario_path, "scenario YAML (ids, roles, LCM URL, signing)")->required();
+  app.add_option("--lcm-url", o.lcm_url, "LCM URL (default: the scenario's)");
+  app.add_option("--channels", o.channel_sel,
                  "channel kinds (SENSE,CMD,POSE,STATUS,AFFINE,TICK,EVENT,SIM_STATUS,RUN_INFO) or exact names; "
                  "default: every channel of the scenario")
       ->delimiter(',');
-  app.add_option("--ids", ids, "only the per-drone channels of these ids")->delimiter(',');
+  app.add_option("--ids", o.ids, "only the per-drone channels of these ids")->delimiter(',');
   std::string classes_help = "classes to draw from (default: all but forge):";
   for (BadClass c : swarm::inject::allBadClasses()) classes_help += std::string(" ") + swarm::inject::toString(c);
-  app.add_option("--classes", class_names, classes_help)->delimiter(',');
-  app.add_option("--count", count, "messages to send")->check(CLI::NonNegativeNumber);
-  app.add_option("--rate", rate, "messages per second of wall time (0: as fast as possible)");
-  app.add_option("--per-tick", per_tick, "messages per simulator tick (paces the injection with the flight)");
-  app.add_option("--duration", duration_s, "stop after this many seconds of wall time (0: no limit)");
-  app.add_option("--start-tick", start_tick, "wait until the simulator reaches this tick");
-  app.add_option("--end-tick", end_tick, "stop when the simulator reaches this tick");
-  app.add_option("--wait", wait_s, "give up when no simulator tick arrives within this many seconds");
-  app.add_option("--seed", seed, "random seed");
-  app.add_option("--min-replay-age", min_replay_age, "replays are at least this many ticks old");
-  app.add_option("--max-huge-bytes", max_huge, "largest packet of the huge class");
-  app.add_option("--forge-key-file", forge_key_file, "key that signs forged envelopes (default: a random one)");
-  app.add_option("--summary", summary_path, "write what was sent as JSON");
-  app.add_option("--record", record_path, "write every message sent to this LCM log");
-  app.add_flag("--verbose", verbose, "print every message");
-  app.add_flag("--quiet", quiet, "print only the totals");
-  CLI11_PARSE(app, argc, argv);
+  app.add_option("--classes", o.class_names, classes_help)->delimiter(',');
+  app.add_option("--count", o.count, "messages to send")->check(CLI::NonNegativeNumber);
+  app.add_option("--rate", o.rate, "messages per second of wall time (0: as fast as possible)");
+  app.add_option("--per-tick", o.per_tick, "messages per simulator tick (paces the injection with the flight)");
+  app.add_option("--duration", o.duration_s, "stop after this many seconds of wall time (0: no limit)");
+  app.add_option("--start-tick", o.start_tick, "wait until the simulator reaches this tick");
+  app.add_option("--end-tick", o.end_tick, "stop when the simulator reaches this tick");
+  app.add_option("--wait", o.wait_s, "give up when no simulator tick arrives within this many seconds");
+  app.add_option("--seed", o.seed, "random seed");
+  app.add_option("--min-replay-age", o.min_replay_age, "replays are at least this many ticks old");
+  app.add_option("--max-huge-bytes", o.max_huge, "largest packet of the huge class");
+  app.add_option("--forge-key-file", o.forge_key_file, "key that signs forged envelopes (default: a random one)");
+  app.add_option("--summary", o.summary_path, "write what was sent as JSON");
+  app.add_option("--record", o.record_path, "write every message sent to this LCM log");
+  app.add_flag("--verbose", o.verbose, "print every message");
+  app.add_flag("--quiet", o.quiet, "print only the totals");
+}
 
-  swarm::bridge::installStopHandlers();
-  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(scenario_path);
-  if (lcm_url.empty()) lcm_url = spec.lcm_url;
+std::vector<BadClass> chosenClasses(const std::vector<std::string>& names) {
   std::vector<BadClass> classes;
-  for (const std::string& n : class_names) {
+  for (const std::string& n : names) {
     const auto c = swarm::inject::parseBadClass(n);
     if (!c) throw CLI::ValidationError("--classes", "unknown class '" + n + "'");
     classes.push_back(*c);
   }
-  if (classes.empty()) classes = swarm::inject::defaultBadClasses();
-  const std::vector<std::string> targets = targetChannels(spec, channel_sel, ids);
-  if (targets.empty()) throw CLI::ValidationError("--channels", "selects no channel of this scenario");
+  return classes.empty() ? swarm::inject::defaultBadClasses() : classes;
+}
 
+swarm::inject::SwarmLayout layoutOf(const swarm::scenario::ScenarioSpec& spec) {
   swarm::inject::SwarmLayout layout;
   layout.num_agents = spec.numAgents();
   layout.physical_ids = spec.physicalIds();
@@ -211,76 +125,65 @@ int doMain(int argc, char** argv) {
   for (int s : spec.roles.successor_ids) layout.affine_source_ids.push_back(s);
   layout.dimension = spec.formation.dimension;
   layout.dt_control_us = static_cast<int>(std::lround(spec.timing.dt_control_s * 1e6));
-  swarm::inject::FactoryOptions fo;
-  fo.min_replay_age_ticks = min_replay_age;
-  fo.max_huge_bytes = max_huge;
-  if (!forge_key_file.empty()) fo.forge_key = swarm::bridge::Authenticator::readKeyFile(forge_key_file);
-  swarm::inject::BadMessageFactory factory(seed, layout, fo);
+  return layout;
+}
 
-  std::set<std::string> signed_kinds;
-  if (!spec.security.auth_key_file.empty())
-    signed_kinds.insert(spec.security.signed_kinds.begin(), spec.security.signed_kinds.end());
+// What was sent, and why the injection stopped.
+struct Sent {
+  std::map<std::string, std::map<std::string, int64_t>> per_channel;  // channel -> class -> count
+  std::map<std::string, int64_t> per_class;
+  int64_t sent = 0, publish_failed = 0, bytes = 0;
+  int64_t first_tick = -1, last_tick = -1;
+  double wall_s = 0;
+  std::string stop_reason = "count reached";
+};
 
-  lcm::LCM lcm(lcm_url);
-  if (!lcm.good()) throw std::runtime_error("LCM could not start on '" + lcm_url + "'");
-  Injector inj(lcm, targets, signed_kinds);
-  std::unique_ptr<swarm::logio::LogWriter> record;
-  if (!record_path.empty()) record = std::make_unique<swarm::logio::LogWriter>(record_path);
-
+// Publishes until the count, the end tick or the duration is reached, the
+// run ends or a signal asks to stop; paced by simulator ticks, by wall time,
+// or not at all.
+Sent inject(const InjectOptions& o, lcm::LCM& lcm, Injector& inj, swarm::inject::BadMessageFactory& factory,
+            const std::vector<BadClass>& classes, swarm::logio::LogWriter* record) {
+  const std::vector<std::string>& targets = inj.targets();
   auto handlePending = [&] {
     while (lcm.handleTimeout(0) > 0) {
     }
   };
-  // Wait for the flight.
-  const int64_t wait_until = swarm::bridge::monoNowNs() + static_cast<int64_t>(wait_s * 1e9);
-  while (!swarm::bridge::stopRequested() && inj.nowTick() < start_tick && !inj.runEnded()) {
-    if (swarm::bridge::monoNowNs() > wait_until) {
-      std::cerr << "swarm-inject: no simulator tick >= " << start_tick << " within " << wait_s << " s\n";
-      return 3;
-    }
-    lcm.handleTimeout(5);
-  }
-
-  std::map<std::string, std::map<std::string, int64_t>> per_channel;  // channel -> class -> count
-  std::map<std::string, int64_t> per_class;
-  int64_t sent = 0, publish_failed = 0, bytes = 0;
-  const int64_t first_tick = inj.nowTick();
+  Sent out;
+  out.first_tick = inj.nowTick();
   const int64_t t0 = swarm::bridge::monoNowNs();
   int64_t last_tick_budgeted = inj.nowTick();
-  double budget = per_tick > 0 ? per_tick : 0;
-  std::string stop_reason = "count reached";
+  double budget = o.per_tick > 0 ? o.per_tick : 0;
   std::mt19937_64& rng = factory.rng();
 
-  while (sent < count) {
+  while (out.sent < o.count) {
     if (swarm::bridge::stopRequested()) {
-      stop_reason = "interrupted";
+      out.stop_reason = "interrupted";
       break;
     }
     handlePending();
     if (inj.runEnded()) {
-      stop_reason = "the run ended";
+      out.stop_reason = "the run ended";
       break;
     }
-    if (end_tick >= 0 && inj.nowTick() >= end_tick) {
-      stop_reason = "end tick reached";
+    if (o.end_tick >= 0 && inj.nowTick() >= o.end_tick) {
+      out.stop_reason = "end tick reached";
       break;
     }
     const double elapsed_s = (swarm::bridge::monoNowNs() - t0) * 1e-9;
-    if (duration_s > 0 && elapsed_s >= duration_s) {
-      stop_reason = "duration reached";
+    if (o.duration_s > 0 && elapsed_s >= o.duration_s) {
+      out.stop_reason = "duration reached";
       break;
     }
-    // Pacing: by simulator ticks, by wall time, or none.
-    if (per_tick > 0) {
+    if (o.per_tick > 0) {
       if (inj.nowTick() > last_tick_budgeted) {
-        budget += per_tick * static_cast<double>(inj.nowTick() - last_tick_budgeted);
+        budget += o.per_tick * static_cast<double>(inj.nowTick() - last_tick_budgeted);
         last_tick_budgeted = inj.nowTick();
       }
       if (budget < 1) {
         lcm.handleTimeout(2);
         continue;
       }
-    } else if (rate > 0 && static_cast<double>(sent) >= rate * elapsed_s) {
+    } else if (o.rate > 0 && static_cast<double>(out.sent) >= o.rate * elapsed_s) {
       lcm.handleTimeout(1);
       continue;
     }
@@ -289,7 +192,7 @@ int doMain(int argc, char** argv) {
     for (BadClass c : classes)
       if (factory.applies(c, channel)) usable.push_back(c);
     if (usable.empty()) continue;
-    ChannelState& st = inj.state(channel);
+    swarm::inject::ChannelState& st = inj.state(channel);
     std::optional<std::vector<uint8_t>> msg;
     BadClass cls = usable.front();
     std::string detail;
@@ -301,53 +204,101 @@ int doMain(int argc, char** argv) {
     if (!msg) continue;
     inj.noteSent(channel, *msg);
     if (lcm.publish(channel, msg->data(), static_cast<unsigned>(msg->size())) != 0) {
-      ++publish_failed;
+      ++out.publish_failed;
       continue;
     }
     if (record) record->write(swarm::bridge::wallNowUs(), channel, msg->data(), msg->size());
-    ++sent;
-    bytes += static_cast<int64_t>(msg->size());
-    ++per_channel[channel][swarm::inject::toString(cls)];
-    ++per_class[swarm::inject::toString(cls)];
-    if (per_tick > 0) budget -= 1;
-    if (verbose)
+    ++out.sent;
+    out.bytes += static_cast<int64_t>(msg->size());
+    ++out.per_channel[channel][swarm::inject::toString(cls)];
+    ++out.per_class[swarm::inject::toString(cls)];
+    if (o.per_tick > 0) budget -= 1;
+    if (o.verbose)
       std::cout << "tick " << inj.nowTick() << " " << channel << " " << swarm::inject::toString(cls) << " "
                 << msg->size() << " B: " << detail << "\n";
   }
   handlePending();
-  const double wall_s = (swarm::bridge::monoNowNs() - t0) * 1e-9;
+  out.wall_s = (swarm::bridge::monoNowNs() - t0) * 1e-9;
+  out.last_tick = inj.nowTick();
+  return out;
+}
 
-  if (!quiet) {
+void printSent(const InjectOptions& o, const Sent& s, size_t targets) {
+  if (!o.quiet) {
     std::map<std::string, int64_t> per_kind;
-    for (const auto& [ch, m] : per_channel)
+    for (const auto& [ch, m] : s.per_channel)
       for (const auto& [c, n] : m) per_kind[swarm::bridge::channelKind(ch)] += n;
     std::cout << "swarm-inject: per class:";
-    for (const auto& [c, n] : per_class) std::cout << " " << c << "=" << n;
+    for (const auto& [c, n] : s.per_class) std::cout << " " << c << "=" << n;
     std::cout << "\nswarm-inject: per channel kind:";
     for (const auto& [k, n] : per_kind) std::cout << " " << k << "=" << n;
     std::cout << "\n";
   }
-  std::cout << "swarm-inject: sent " << sent << " messages (" << bytes << " bytes) onto " << targets.size()
-            << " channels in " << wall_s << " s, simulator ticks " << first_tick << ".." << inj.nowTick() << ", seed "
-            << seed << " (" << stop_reason << ")";
-  if (publish_failed) std::cout << ", " << publish_failed << " publish failures";
+  std::cout << "swarm-inject: sent " << s.sent << " messages (" << s.bytes << " bytes) onto " << targets
+            << " channels in " << s.wall_s << " s, simulator ticks " << s.first_tick << ".." << s.last_tick
+            << ", seed " << o.seed << " (" << s.stop_reason << ")";
+  if (s.publish_failed) std::cout << ", " << s.publish_failed << " publish failures";
   std::cout << "\n";
+}
 
-  if (!summary_path.empty()) {
-    nlohmann::json j;
-    j["sent"] = sent;
-    j["bytes"] = bytes;
-    j["publish_failed"] = publish_failed;
-    j["seed"] = seed;
-    j["first_tick"] = first_tick;
-    j["last_tick"] = inj.nowTick();
-    j["wall_s"] = wall_s;
-    j["stop_reason"] = stop_reason;
-    j["per_class"] = per_class;
-    j["per_channel"] = per_channel;
-    std::ofstream(summary_path) << j.dump(2) << "\n";
+void writeSummary(const std::string& path, const InjectOptions& o, const Sent& s) {
+  nlohmann::json j;
+  j["sent"] = s.sent;
+  j["bytes"] = s.bytes;
+  j["publish_failed"] = s.publish_failed;
+  j["seed"] = o.seed;
+  j["first_tick"] = s.first_tick;
+  j["last_tick"] = s.last_tick;
+  j["wall_s"] = s.wall_s;
+  j["stop_reason"] = s.stop_reason;
+  j["per_class"] = s.per_class;
+  j["per_channel"] = s.per_channel;
+  std::ofstream(path) << j.dump(2) << "\n";
+}
+
+int doMain(int argc, char** argv) {
+  InjectOptions o;
+  CLI::App app{"swarm-inject: publishes random and mutated messages onto a running swarm's channels."};
+  addOptions(app, o);
+  CLI11_PARSE(app, argc, argv);
+
+  swarm::bridge::installStopHandlers();
+  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(o.scenario_path);
+  if (o.lcm_url.empty()) o.lcm_url = spec.lcm_url;
+  const std::vector<BadClass> classes = chosenClasses(o.class_names);
+  const std::vector<std::string> targets = targetChannels(spec, o.channel_sel, o.ids);
+  if (targets.empty()) throw CLI::ValidationError("--channels", "selects no channel of this scenario");
+
+  swarm::inject::FactoryOptions fo;
+  fo.min_replay_age_ticks = o.min_replay_age;
+  fo.max_huge_bytes = o.max_huge;
+  if (!o.forge_key_file.empty()) fo.forge_key = swarm::bridge::Authenticator::readKeyFile(o.forge_key_file);
+  swarm::inject::BadMessageFactory factory(o.seed, layoutOf(spec), fo);
+
+  std::set<std::string> signed_kinds;
+  if (!spec.security.auth_key_file.empty())
+    signed_kinds.insert(spec.security.signed_kinds.begin(), spec.security.signed_kinds.end());
+
+  lcm::LCM lcm(o.lcm_url);
+  if (!lcm.good()) throw std::runtime_error("LCM could not start on '" + o.lcm_url + "'");
+  Injector inj(lcm, targets, signed_kinds);
+  std::unique_ptr<swarm::logio::LogWriter> record;
+  if (!o.record_path.empty()) record = std::make_unique<swarm::logio::LogWriter>(o.record_path);
+
+  // Wait for the flight.
+  const int64_t wait_until = swarm::bridge::monoNowNs() + static_cast<int64_t>(o.wait_s * 1e9);
+  while (!swarm::bridge::stopRequested() && inj.nowTick() < o.start_tick && !inj.runEnded()) {
+    if (swarm::bridge::monoNowNs() > wait_until) {
+      std::cerr << "swarm-inject: no simulator tick >= " << o.start_tick << " within " << o.wait_s << " s\n";
+      return 3;
+    }
+    lcm.handleTimeout(5);
   }
-  return sent == count || stop_reason == "duration reached" || stop_reason == "end tick reached" ? 0 : 3;
+
+  const Sent s = inject(o, lcm, inj, factory, classes, record.get());
+  printSent(o, s, targets.size());
+  if (!o.summary_path.empty()) writeSummary(o.summary_path, o, s);
+  return s.sent == o.count || s.stop_reason == "duration reached" || s.stop_reason == "end tick reached" ? 0 : 3;
 }
 
 }  // namespace

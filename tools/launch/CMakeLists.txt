@@ -1,6 +1,12 @@
-add_executable(swarm-launch launch_main.cpp launch_timing.cpp supervisor.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
+# The run's children (start, reap, stop in order), on tools/process.
+add_library(swarm_supervisor supervisor.cpp)
+target_include_directories(swarm_supervisor PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(swarm_supervisor PUBLIC swarm_process)
+
+add_executable(swarm-launch launch_main.cpp launch_options.cpp launch_run.cpp event_log.cpp after_flight.cpp
+                            launch_timing.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
                             agent_command.cpp port_wait.cpp)
-target_link_libraries(swarm-launch PRIVATE swarm_logio swarm_lcm_tools swarm_scenario swarm_dynamics swarm_world swarm_bridge
+target_link_libraries(swarm-launch PRIVATE swarm_supervisor swarm_logio swarm_lcm_tools swarm_scenario swarm_dynamics swarm_world swarm_bridge
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS swarm-launch)
 

@@ -73,24 +73,10 @@ json droneJson(const DroneMetrics& d, double dt_s) {
               {"observed_duplicate", d.observed_duplicate}};
 }
 
-json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::DecodeStats& decode,
-                 const GuardStats& guard, const LogDamage* log) {
-  json j;
-  j["schema"] = "swarm-report/1";
-  j["source"] = {{"kind", source.kind}, {source.kind == "file" ? "path" : "url", source.location}};
-  j["scenario"] = m.run ? m.run->scenario_name : "";
-  j["world_path"] = m.run ? m.run->world_path : "";
-  j["run_info_seen"] = m.run.has_value();
-  j["agents"] = m.agents;
-  j["physical_drones"] = m.physical_drones;
-  j["followers"] = m.followers;
-  j["ticks"] = m.ticks;
-  j["sim_time_start_s"] = optSec(m.first_utime);
-  j["sim_time_end_s"] = optSec(m.last_utime);
-  j["duration_s"] = m.first_utime ? sec(*m.last_utime - *m.first_utime) : 0.0;
-  j["tolerance_m"] = m.tolerance_m > 0 ? json(m.tolerance_m) : json(nullptr);
-  j["hold_s"] = m.hold_s;
+namespace {
 
+// Contacts: obstacle and drone collisions, each episode.
+void addCollisions(const RunMetrics& m, json& j) {
   int obstacle = 0, drone = 0;
   json episodes = json::array();
   for (const CollisionEpisode& c : m.collisions) {
@@ -108,26 +94,10 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   j["collisions_obstacle"] = obstacle;
   j["collisions_drone"] = drone;
   j["collision_episodes"] = episodes;
+}
 
-  j["min_interdrone_distance_m"] = opt(m.min_interdrone_m);
-  j["min_interdrone_pair"] = m.min_interdrone_m ? json::array({m.min_interdrone_a, m.min_interdrone_b}) : json(nullptr);
-  j["min_interdrone_time_s"] = m.min_interdrone_m ? json(sec(m.min_interdrone_utime)) : json(nullptr);
-  j["min_obstacle_clearance_m"] = opt(m.min_clearance_m);
-  j["min_obstacle_clearance_drone"] = m.min_clearance_m ? json(m.min_clearance_id) : json(nullptr);
-  j["min_obstacle_clearance_time_s"] = m.min_clearance_m ? json(sec(m.min_clearance_utime)) : json(nullptr);
-
-  j["formation_error_max_m"] = opt(m.formation_error_max_m);
-  j["formation_error_max_time_s"] = m.formation_error_max_m ? json(sec(m.formation_error_max_utime)) : json(nullptr);
-  j["formation_error_final_m"] = opt(m.formation_error_final_m);
-  j["formation_error_max_after_convergence_m"] = opt(m.formation_error_max_after_convergence_m);
-  j["formation_error_mean_after_convergence_m"] = opt(m.formation_error_mean_after_convergence_m);
-  j["wing_span_formed_m"] = opt(m.wing_span_formed_m);
-  j["wing_span_min_avoiding_m"] = opt(m.wing_span_min_avoiding_m);
-  j["wing_span_min_time_s"] = m.wing_span_min_avoiding_m ? json(sec(m.wing_span_min_utime)) : json(nullptr);
-  j["reconfiguring_ticks"] = m.reconfiguring_ticks;
-  j["formation_error_samples"] = m.formation_error_samples;
-  j["convergence_time_s"] = optSec(m.convergence_utime);
-
+// Lost, late, duplicate, failed, refused and barrier timeouts, with where each came from.
+void addMessageCounts(const RunMetrics& m, json& j) {
   int64_t state_gaps = 0, pose_gaps = 0, rec_late = 0, rec_dup = 0;
   for (const auto& [id, d] : m.per_drone) {
     state_gaps += d.observed_state_gaps;
@@ -160,7 +130,9 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
                                    {"sim_commands_rejected", m.sim.commands_rejected}};
   j["barrier_timeouts"] = a.barrier_timeouts + m.sim.barrier_timeouts;
   j["barrier_timeouts_detail"] = {{"agents", a.barrier_timeouts}, {"simulator", m.sim.barrier_timeouts}};
+}
 
+void addFailsafes(const RunMetrics& m, json& j) {
   int hover = 0, land = 0, resumed = 0, lost = 0;
   for (const SimEvent& e : m.events) {
     hover += e.kind == kKindFailsafeHover;
@@ -170,7 +142,10 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   }
   j["failsafe_events"] = hover + land;
   j["failsafe_detail"] = {{"hover", hover}, {"land", land}, {"resumed", resumed}, {"agent_lost", lost}};
+}
 
+// Avoidance episodes: peak error while avoiding and the recovery after each.
+void addAvoidance(const RunMetrics& m, json& j) {
   json avoidance = json::array();
   std::optional<double> peak, worst_recovery;
   bool all_recovered = true;
@@ -193,13 +168,11 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
   j["peak_error_during_avoidance_m"] = opt(peak);
   j["recovery_time_s"] = all_recovered ? opt(worst_recovery) : json(nullptr);
   j["all_recovered"] = all_recovered;
+}
 
-  const double dt_s = m.run && m.run->dt_control_s > 0 ? m.run->dt_control_s : 0.01;
-  json per = json::object();
-  for (const auto& [id, d] : m.per_drone) per[std::to_string(id)] = droneJson(d, dt_s);
-  j["per_drone"] = per;
-
-  j["sim_status"] = m.sim.seen ? json(m.sim) : json(nullptr);
+// What the reader decoded and refused, and the log file's damage.
+void addDecodeAndLog(const SourceInfo& source, const logio::DecodeStats& decode, const GuardStats& guard,
+                     const RunMetrics& m, const LogDamage* log, json& j) {
   j["decode"] = {{"decoded", decode.decoded},
                  {"foreign_channel", decode.foreign_channel},
                  {"logger_warmup", decode.logger_warmup},
@@ -220,6 +193,62 @@ json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::Dec
                 {"truncated", log->truncated_tail},
                 {"damaged", log->corrupt_regions > 0 || log->truncated_tail},
                 {"damage", log->report}};
+}
+
+}  // namespace
+
+json metricsJson(const RunMetrics& m, const SourceInfo& source, const logio::DecodeStats& decode,
+                 const GuardStats& guard, const LogDamage* log) {
+  json j;
+  j["schema"] = "swarm-report/1";
+  j["source"] = {{"kind", source.kind}, {source.kind == "file" ? "path" : "url", source.location}};
+  j["scenario"] = m.run ? m.run->scenario_name : "";
+  j["world_path"] = m.run ? m.run->world_path : "";
+  j["run_info_seen"] = m.run.has_value();
+  j["agents"] = m.agents;
+  j["physical_drones"] = m.physical_drones;
+  j["followers"] = m.followers;
+  j["ticks"] = m.ticks;
+  j["sim_time_start_s"] = optSec(m.first_utime);
+  j["sim_time_end_s"] = optSec(m.last_utime);
+  j["duration_s"] = m.first_utime ? sec(*m.last_utime - *m.first_utime) : 0.0;
+  j["tolerance_m"] = m.tolerance_m > 0 ? json(m.tolerance_m) : json(nullptr);
+  j["hold_s"] = m.hold_s;
+
+  addCollisions(m, j);
+
+  j["min_interdrone_distance_m"] = opt(m.min_interdrone_m);
+  j["min_interdrone_pair"] = m.min_interdrone_m ? json::array({m.min_interdrone_a, m.min_interdrone_b}) : json(nullptr);
+  j["min_interdrone_time_s"] = m.min_interdrone_m ? json(sec(m.min_interdrone_utime)) : json(nullptr);
+  j["min_obstacle_clearance_m"] = opt(m.min_clearance_m);
+  j["min_obstacle_clearance_drone"] = m.min_clearance_m ? json(m.min_clearance_id) : json(nullptr);
+  j["min_obstacle_clearance_time_s"] = m.min_clearance_m ? json(sec(m.min_clearance_utime)) : json(nullptr);
+
+  j["formation_error_max_m"] = opt(m.formation_error_max_m);
+  j["formation_error_max_time_s"] = m.formation_error_max_m ? json(sec(m.formation_error_max_utime)) : json(nullptr);
+  j["formation_error_final_m"] = opt(m.formation_error_final_m);
+  j["formation_error_max_after_convergence_m"] = opt(m.formation_error_max_after_convergence_m);
+  j["formation_error_mean_after_convergence_m"] = opt(m.formation_error_mean_after_convergence_m);
+  j["wing_span_formed_m"] = opt(m.wing_span_formed_m);
+  j["wing_span_min_avoiding_m"] = opt(m.wing_span_min_avoiding_m);
+  j["wing_span_min_time_s"] = m.wing_span_min_avoiding_m ? json(sec(m.wing_span_min_utime)) : json(nullptr);
+  j["reconfiguring_ticks"] = m.reconfiguring_ticks;
+  j["formation_error_samples"] = m.formation_error_samples;
+  j["convergence_time_s"] = optSec(m.convergence_utime);
+
+  addMessageCounts(m, j);
+
+  addFailsafes(m, j);
+
+  addAvoidance(m, j);
+
+  const double dt_s = m.run && m.run->dt_control_s > 0 ? m.run->dt_control_s : 0.01;
+  json per = json::object();
+  for (const auto& [id, d] : m.per_drone) per[std::to_string(id)] = droneJson(d, dt_s);
+  j["per_drone"] = per;
+
+  j["sim_status"] = m.sim.seen ? json(m.sim) : json(nullptr);
+  addDecodeAndLog(source, decode, guard, m, log, j);
   j["warnings"] = m.warnings;
   return j;
 }
