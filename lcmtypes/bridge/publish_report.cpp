@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 
 namespace swarm::bridge {
@@ -36,6 +37,24 @@ bool writePublishReport(const std::string& path, const std::string& process, con
     return false;
   }
   return true;
+}
+
+PublishReport readPublishReport(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open the publish report");
+  try {
+    nlohmann::json j;
+    in >> j;
+    PublishReport r;
+    r.process = j.at("process").get<std::string>();
+    r.pid = j.at("pid").get<int64_t>();
+    for (const auto& [ch, n] : j.at("channels").items())
+      r.channels[ch] = PublishReport::Channel{n.at("sent").get<int64_t>(), n.at("failed").get<int64_t>()};
+    r.kernel_dropped = j.value("kernel_dropped", int64_t{0});
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
 }
 
 }  // namespace swarm::bridge

@@ -64,11 +64,8 @@ TEST_F(BadCommands, NeverReachThePhysics) {
   EXPECT_EQ(diff, "") << "the physics saw a bad command";
 
   const nlohmann::json m = report(own, dir + "/report");
-  takeMetrics(m);
-  row_["messages_rejected"] = refused;
-  EXPECT_EQ(m["collisions"].get<int>(), 0);
+  expectUnharmed(m, refused);
   EXPECT_EQ(m["failsafe_events"].get<int>(), 0) << "every drone flew on";
-  EXPECT_LT(m["formation_error_final_m"].get<double>(), 0.2);
   behaviour("The simulator refused and counted all " + std::to_string(refused) +
             " (commands_rejected " + std::to_string(bad.sim.commands_rejected) + ", undecodable " +
             std::to_string(bad.sim.msgs_rejected) + ") and applied exactly the clean flight's " +

@@ -121,10 +121,7 @@ TEST_F(Signing, ForgedUnsignedAndReplayedMessagesAreRefusedAndCounted) {
   EXPECT_EQ(t.landing_ticks, 0) << "drone " << kDroneI << " obeyed a forged LAND";
 
   const nlohmann::json m = report(own, dir + "/report");
-  takeMetrics(m);
-  row_["messages_rejected"] = rejected;
-  EXPECT_EQ(m["collisions"].get<int>(), 0);
-  EXPECT_LT(m["formation_error_final_m"].get<double>(), 0.2);
+  expectUnharmed(m, rejected);
   ASSERT_FALSE(m["convergence_time_s"].is_null());
   behaviour("Every forged, unsigned or replayed message was refused and counted (" + describeCounts(actual) +
             "); drone " + std::to_string(kDroneI) + " refused all " + std::to_string(on_cmd) +

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "bad_input_support.hpp"
+#include "bridge/publish_report.hpp"
 #include "fault_support.hpp"
 #include "run_helpers.hpp"
 
@@ -44,7 +45,7 @@ int64_t kernelDropped(const std::string& dir, const std::string& process) {
   int64_t n = 0;
   for (const auto& f : std::filesystem::directory_iterator(dir + "/published"))
     if (f.path().filename().string().rfind(process + "-", 0) == 0)
-      n += systest::readJson(f.path().string()).value("kernel_dropped", int64_t{0});
+      n += swarm::bridge::readPublishReport(f.path().string()).kernel_dropped;
   return n;
 }
 
@@ -130,10 +131,7 @@ TEST_F(BadInputSoak, HundredThousandMessagesOnEveryChannelLeaveTheFlightUnchange
   EXPECT_GT(static_cast<int64_t>(compared), last_injected_tick + 100) << "messages compared per channel";
 
   const nlohmann::json m = report(own, dir + "/report");
-  takeMetrics(m);
-  row_["messages_rejected"] = rejected;
-  EXPECT_EQ(m["collisions"].get<int>(), 0);
-  EXPECT_LT(m["formation_error_final_m"].get<double>(), 0.2);
+  expectUnharmed(m, rejected);
   ASSERT_FALSE(m["convergence_time_s"].is_null());
   behaviour("No process crashed; every process refused and counted the injected messages it hears (" +
             std::to_string(rejected) + " of " + std::to_string(heard) + "; the kernel dropped " +

@@ -225,6 +225,13 @@ void FaultTest::behaviour(const std::string& sentence) {
   row_["behaviour"] = b;
 }
 
+void FaultTest::expectUnharmed(const nlohmann::json& m, int64_t rejected) {
+  takeMetrics(m);
+  row_["messages_rejected"] = rejected;
+  EXPECT_EQ(m["collisions"].get<int>(), 0);
+  EXPECT_LT(m["formation_error_final_m"].get<double>(), 0.2);
+}
+
 void FaultTest::takeMetrics(const nlohmann::json& m) {
   auto num = [&](const char* key) { return m.contains(key) && !m[key].is_null() ? m[key] : nlohmann::json(nullptr); };
   row_["collisions"] = num("collisions");

@@ -108,6 +108,10 @@ class FaultTest : public ::testing::Test {
   /// collisions, messages rejected/dropped, formation error, min distance (and
   /// a few more) from a run's metrics.json.
   void takeMetrics(const nlohmann::json& metrics);
+  /// A flight that bad input must have left unharmed: its metrics go in the
+  /// row, with `rejected` (what the processes refused), and it had no
+  /// collision and ended within 0.2 m of its formation.
+  void expectUnharmed(const nlohmann::json& metrics, int64_t rejected);
   /// Adds a sentence to the "behaviour" column.
   void behaviour(const std::string& sentence);
   nlohmann::json row_;

@@ -2,6 +2,7 @@
 // log written here with known losses, duplicates and reordering, and the
 // processes' exit reports written by the real writer (bridge/publish_report).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -140,13 +141,34 @@ TEST_F(ChannelAuditTest, ReportWriterCountsEveryPublishOfARealBus) {
   }
   const std::string path = (dir_ / "published" / "sim-1.json").string();
   ASSERT_TRUE(swarm::bridge::writePublishReport(path, "sim", bus));
-  nlohmann::json j;
-  std::ifstream(path) >> j;
-  EXPECT_EQ(j["process"], "sim");
-  EXPECT_EQ(j["channels"]["SWARM_TICK"]["sent"], 4);
-  EXPECT_EQ(j["channels"]["SWARM_TICK"]["failed"], 0);
+  const swarm::bridge::PublishReport r = swarm::bridge::readPublishReport(path);
+  EXPECT_EQ(r.process, "sim");
+  EXPECT_EQ(r.pid, getpid());
+  ASSERT_EQ(r.channels.size(), 1u);
+  EXPECT_EQ(r.channels.at("SWARM_TICK").sent, 4);
+  EXPECT_EQ(r.channels.at("SWARM_TICK").failed, 0);
+  EXPECT_EQ(r.kernel_dropped, 0);  // memq: no direct receive path
   for (int k = 0; k < 4; ++k) tick(k);
   EXPECT_TRUE(audit({{"sim", path}}).complete());
+}
+
+TEST_F(ChannelAuditTest, ReportReaderNamesTheFileAndWhatIsWrong) {
+  const std::string missing = (dir_ / "none.json").string();
+  const std::string truncated = (dir_ / "truncated.json").string();
+  const std::string no_counts = (dir_ / "no_counts.json").string();
+  std::ofstream(truncated) << "{\"process\": \"sim\", \"pid\": 1, \"channels\": {";
+  std::ofstream(no_counts) << R"({"process": "sim", "pid": 1, "channels": {"SWARM_TICK": {"sent": 3}}})";
+  for (const std::string& path : {missing, truncated, no_counts}) {
+    try {
+      swarm::bridge::readPublishReport(path);
+      ADD_FAILURE() << path << ": no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  const std::string with_drops = (dir_ / "agent-3.json").string();
+  std::ofstream(with_drops) << R"({"process": "agent-3", "pid": 7, "channels": {}, "kernel_dropped": 12})";
+  EXPECT_EQ(swarm::bridge::readPublishReport(with_drops).kernel_dropped, 12);
 }
 
 TEST_F(ChannelAuditTest, UnreadableLogIsNotComplete) {

@@ -13,31 +13,18 @@ columns are not compared and the test says so (its digest still is).
   sweep_cluster_test.py --bin-dir BUILD/bin --out DIR [--duration S]
 """
 
-import argparse
 import csv
 import os
-import shutil
 import signal
 import subprocess
 import sys
 import time
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SWEEP = os.path.join(REPO, "tools", "swarm-sweep")
+from sweep_test_support import REPO, SWEEP, check, finish, start
 SAMPLED = ("mean_error_formed_m", "formed_at_s", "peak_error_avoiding_m", "recovery_s", "formation_error_final_m",
            "formation_error_samples", "late_messages", "never_formed", "never_recovered", "min_drone_distance_m",
            "min_clearance_m", "avoidance_episodes")
 NOT_COMPARED = ("wall_s", "dir")
-
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL: " + what, flush=True)
-    return cond
-
 
 def sweep(args, out, extra):
     cmd = [SWEEP, args.spec, "--out", out, "--bin-dir", args.bin_dir, "--no-plots", "--retry-late", "2"] + extra
@@ -53,17 +40,9 @@ def rows(path):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--duration", type=float, default=8.0)
-    a = ap.parse_args()
-    if os.geteuid() != 0:
-        print("SKIP: needs root for a network namespace per run")
+    a = start()
+    if a is None:
         return 77
-    t_all = time.monotonic()
-    shutil.rmtree(a.out, ignore_errors=True)
-    os.makedirs(a.out)
     a.spec = os.path.join(a.out, "sweep.yaml")
     with open(a.spec, "w") as f:
         f.write("sweep:\n  name: cluster_test\n  scenario: %s\n  seeds: [1, 2, 3]\n  duration_s: %g\n"
@@ -133,9 +112,7 @@ def main():
     check(os.path.isfile(os.path.join(cluster_dir, "metrics.json")) and
           not os.path.exists(os.path.join(cluster_dir, "swarm.lcmlog")),
           "results came back (metrics, CSVs), the log stayed on the worker")
-    print("sweep_cluster_test: %s in %.1f s" % ("FAILED (%d)" % len(failures) if failures else "passed",
-                                                 time.monotonic() - t_all))
-    return 1 if failures else 0
+    return finish("sweep_cluster_test", a)
 
 
 if __name__ == "__main__":

@@ -17,31 +17,18 @@
   sweep_test.py --bin-dir BUILD/bin --out DIR [--duration S]
 """
 
-import argparse
 import csv
 import json
 import math
 import os
-import shutil
 import signal
 import struct
 import subprocess
 import sys
 import time
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-SWEEP = os.path.join(REPO, "tools", "swarm-sweep")
+from sweep_test_support import REPO, SWEEP, check, finish, start
 T975 = {1: 12.706204736174705, 3: 3.182446305284263}  # Student t, 97.5% quantile (tables)
-
-failures = []
-
-
-def check(cond, what):
-    if not cond:
-        failures.append(what)
-        print("FAIL: " + what, flush=True)
-    return cond
-
 
 def close(a, b, tol=1e-9):
     if a is None or b is None:
@@ -126,17 +113,9 @@ def expected_from_metrics(m, run_dir):
 
 
 def main():
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--bin-dir", required=True)
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--duration", type=float, default=8.0)
-    a = ap.parse_args()
-    if os.geteuid() != 0:
-        print("SKIP: needs root for a network namespace per run")
+    a = start()
+    if a is None:
         return 77
-    t_all = time.monotonic()
-    shutil.rmtree(a.out, ignore_errors=True)
-    os.makedirs(a.out)
 
     # 1. Concurrent: 2 seeds x 2 repetitions at -j 2.
     spec_c = os.path.join(a.out, "concurrent.yaml")
@@ -227,9 +206,7 @@ def main():
     check(sorted(pc) == sorted(ps) and len(pc) >= 7 + 5 + 5 + 1, "same compared channels (%d)" % len(pc))
     check(all(pc[c] == ps.get(c) for c in pc), "every compared channel's payloads identical")
 
-    print("sweep_test: %s in %.1f s" % ("FAILED (%d)" % len(failures) if failures else "passed",
-                                         time.monotonic() - t_all))
-    return 1 if failures else 0
+    return finish("sweep_test", a)
 
 
 if __name__ == "__main__":

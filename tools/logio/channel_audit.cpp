@@ -1,13 +1,12 @@
 #include "channel_audit.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <thread>
 
 #include "bridge/channels.hpp"
+#include "bridge/publish_report.hpp"
+#include "log_drain.hpp"
 #include "run_timeline.hpp"
 
 namespace swarm::logio {
@@ -43,16 +42,13 @@ ChannelAudit auditChannels(const std::string& log_path, const std::vector<Expect
       continue;
     }
     try {
-      std::ifstream in(e.path);
-      nlohmann::json j;
-      in >> j;
-      for (const auto& [ch, n] : j.at("channels").items()) {
+      for (const auto& [ch, n] : bridge::readPublishReport(e.path).channels) {
         ChannelTally& t = a.channels[ch];
-        t.published += n.at("sent").get<int64_t>();
-        t.publish_failed += n.at("failed").get<int64_t>();
+        t.published += n.sent;
+        t.publish_failed += n.failed;
       }
     } catch (const std::exception& ex) {
-      a.report_errors.push_back(e.path + ": " + ex.what());
+      a.report_errors.push_back(ex.what());
     }
   }
 
@@ -107,28 +103,13 @@ ChannelAudit auditChannels(const std::string& log_path, const std::vector<Expect
 
 ChannelAudit auditWhenRecorded(const std::string& log_path, const std::vector<ExpectedReport>& expected,
                                double quiet_s, double max_s) {
-  using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  auto last_change = start;
-  std::error_code ec;
-  auto last_size = std::filesystem::file_size(log_path, ec);
-  while (true) {
-    ChannelAudit a = auditChannels(log_path, expected);
-    if (a.missing == 0 || !a.log_error.empty()) return a;
-    const auto now = Clock::now();
-    const auto size = std::filesystem::file_size(log_path, ec);
-    if (size != last_size) {
-      last_size = size;
-      last_change = now;
-    } else if (std::chrono::duration<double>(now - last_change).count() >= quiet_s) {
-      return a;
-    }
-    if (std::chrono::duration<double>(now - start).count() >= max_s) {
-      a.recorder_still_writing = true;
-      return a;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  }
+  ChannelAudit a;
+  const auto recorded = [&] {
+    a = auditChannels(log_path, expected);
+    return a.missing == 0 || !a.log_error.empty();
+  };
+  if (waitOnLog(log_path, quiet_s, max_s, recorded, 0.1) == LogWait::kTimedOut) a.recorder_still_writing = true;
+  return a;
 }
 
 std::string ChannelAudit::status() const {

@@ -7,23 +7,30 @@
 
 namespace swarm::logio {
 
-bool waitForLogToSettle(const std::string& path, double quiet_s, double max_s) {
+LogWait waitOnLog(const std::string& path, double quiet_s, double max_s, const std::function<bool()>& done,
+                  double poll_s) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   auto last_change = start;
   std::error_code ec;
   auto last_size = std::filesystem::file_size(path, ec);
   while (true) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (done && done()) return LogWait::kDone;
     const auto now = Clock::now();
     const auto size = std::filesystem::file_size(path, ec);
     if (size != last_size) {
       last_size = size;
       last_change = now;
+    } else if (std::chrono::duration<double>(now - last_change).count() >= quiet_s) {
+      return LogWait::kSettled;
     }
-    if (std::chrono::duration<double>(now - last_change).count() >= quiet_s) return true;
-    if (std::chrono::duration<double>(now - start).count() >= max_s) return false;
+    if (std::chrono::duration<double>(now - start).count() >= max_s) return LogWait::kTimedOut;
+    std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
   }
+}
+
+bool waitForLogToSettle(const std::string& path, double quiet_s, double max_s) {
+  return waitOnLog(path, quiet_s, max_s, nullptr, 0.05) != LogWait::kTimedOut;
 }
 
 }  // namespace swarm::logio

@@ -8,9 +8,18 @@
 // the logger has written everything it received.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace swarm::logio {
+
+enum class LogWait { kDone, kSettled, kTimedOut };
+
+/// Polls every poll_s [s] until `done()` holds (when given), the file at
+/// `path` has not grown for quiet_s [s], or max_s [s] have passed, and says
+/// which came first.
+LogWait waitOnLog(const std::string& path, double quiet_s, double max_s, const std::function<bool()>& done,
+                  double poll_s);
 
 /// Blocks until the file at `path` has not grown for `quiet_s` [s], or for
 /// at most `max_s` [s]. Returns whether the file settled (false: timed out).
