@@ -3,17 +3,12 @@
 // hardware timing, exchanging poses with its neighbours over LCM multicast
 // (channels and clocks: agent_node.hpp).
 #include <CLI/CLI.hpp>
-#include <malloc.h>
-#include <unistd.h>
 
-#include <cstdio>
-#include <iostream>
+#include <memory>
 
 #include "agent_node.hpp"
-#include "bridge/load_scenario.hpp"
+#include "bridge/node_main.hpp"
 #include "bridge/process_cli.hpp"
-#include "bridge/publish_report.hpp"
-#include "bridge/runtime.hpp"
 #include "guarded_main.hpp"
 
 namespace {
@@ -31,21 +26,10 @@ int doMain(int argc, char** argv) {
   swarm::bridge::addPublishReportOption(app, publish_report);
   CLI11_PARSE(app, argc, argv);
 
-  swarm::bridge::installStopHandlers();
-  swarm::bridge::dieWithParent();
-  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(args.path, args.overrides);
-  swarm::agent::AgentNode node(spec, id, opt);
-  // Setup (the scenario, the stress design: dense N x N work for an
-  // N-agent formation) leaves freed heap behind that glibc keeps; give it
-  // back, so each of 100 agent processes holds only what its loop uses.
-  malloc_trim(0);
-  const int rc = node.run();
-  swarm::bridge::writePublishReport(publish_report, "agent-" + std::to_string(id), node.bus());
-  // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
-  // wake-up pipe before unsubscribing its internal channel and prints a
-  // spurious "Bad file descriptor". The kernel closes the sockets.
-  std::fflush(nullptr);
-  _exit(rc);
+  swarm::bridge::runNodeProcess(args, publish_report, "agent-" + std::to_string(id),
+                                [&](const swarm::scenario::ScenarioSpec& spec) {
+                                  return std::make_unique<swarm::agent::AgentNode>(spec, id, opt);
+                                });
 }
 
 }  // namespace

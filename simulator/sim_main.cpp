@@ -5,18 +5,12 @@
 // (see sim_node.hpp for channels and the two clocks).
 #include <CLI/CLI.hpp>
 
-#include <malloc.h>
-#include <unistd.h>
+#include <memory>
 
-#include <cstdio>
-#include <iostream>
-
-#include "bridge/load_scenario.hpp"
+#include "bridge/node_main.hpp"
 #include "bridge/process_cli.hpp"
-#include "bridge/publish_report.hpp"
-#include "bridge/runtime.hpp"
-#include "sim_node.hpp"
 #include "guarded_main.hpp"
+#include "sim_node.hpp"
 
 namespace {
 
@@ -35,18 +29,9 @@ int doMain(int argc, char** argv) {
   swarm::bridge::addPublishReportOption(app, publish_report);
   CLI11_PARSE(app, argc, argv);
 
-  swarm::bridge::installStopHandlers();
-  swarm::bridge::dieWithParent();
-  const swarm::scenario::ScenarioSpec spec = swarm::bridge::loadScenario(args.path, args.overrides);
-  swarm::sim::SimNode node(spec, opt);
-  malloc_trim(0);  // return the heap that setup (world, formation) freed
-  const int rc = node.run();
-  swarm::bridge::writePublishReport(publish_report, "sim", node.bus());
-  // Leave without LCM's teardown: LCM 1.3.1's mpudpm provider closes its
-  // wake-up pipe before unsubscribing its internal channel and prints a
-  // spurious "Bad file descriptor". The kernel closes the sockets.
-  std::fflush(nullptr);
-  _exit(rc);
+  swarm::bridge::runNodeProcess(args, publish_report, "sim", [&](const swarm::scenario::ScenarioSpec& spec) {
+    return std::make_unique<swarm::sim::SimNode>(spec, opt);
+  });
 }
 
 }  // namespace
