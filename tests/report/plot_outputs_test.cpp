@@ -39,7 +39,7 @@ std::vector<std::string> lines(const std::string& text) {
 
 TEST(PlotTracks, TracksAreDecimatedAndGroupedByAgent) {
   TempDir dir("tracks");
-  PlotTracks tracks(100);
+  PlotTracks tracks(/*few_agents=*/0, /*max_points=*/100);
   for (int64_t k = 0; k < 5000; ++k) tracks.onFrame(frame(k, 3));
   tracks.write(dir / "tracks.csv");
   const auto rows = lines(readFile(dir / "tracks.csv"));
@@ -53,16 +53,32 @@ TEST(PlotTracks, TracksAreDecimatedAndGroupedByAgent) {
   EXPECT_EQ(rows[1].substr(0, 11), "1,0.000000,");  // agent 1's block first, from the start
 }
 
-TEST(PlotScripts, FewAgentsFilterTheCsvManyUseTracks) {
+TEST(PlotTracks, ASmallSwarmKeepsEverySampleInBlocksByAgent) {
+  TempDir dir("tracks_small");
+  PlotTracks tracks(/*few_agents=*/14, /*max_points=*/100);
+  for (int64_t k = 0; k < 5000; ++k) tracks.onFrame(frame(k, 3));
+  tracks.write(dir / "tracks.csv");
+  const auto rows = lines(readFile(dir / "tracks.csv"));
+  EXPECT_EQ(rows.size(), 1u + 3 * (5000 + 1));  // header, then each agent's 5000 samples and a blank line
+  EXPECT_EQ(tracks.ids(), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(rows[1 + 5001].substr(0, 11), "2,0.000000,");  // agent 2's block follows agent 1's
+}
+
+TEST(PlotScripts, FewAgentsReadTheirOwnBlockManyDrawInOnePass) {
   PlotContext c;
   for (int id = 1; id <= 7; ++id) c.agents.push_back(PlotAgent{id, id == 2 ? "virtual" : "follower"});
+  for (int id = 1; id <= 7; ++id) c.track_ids.push_back(id);
   c.xy_max = Eigen::Vector2d(10, 10);
   auto scripts = plotScripts(c, false);
   ASSERT_EQ(scripts.size(), 4u);
   EXPECT_EQ(scripts[0].name, "trajectories");
-  EXPECT_NE(scripts[0].text.find("'../positions.csv' using (column('id')==1"), std::string::npos);
-  EXPECT_NE(scripts[0].text.find("column('id')==7"), std::string::npos);
+  // No pass over a whole CSV per agent: each line reads its block of tracks.csv.
+  EXPECT_EQ(scripts[0].text.find("column('id')"), std::string::npos);
+  EXPECT_NE(scripts[0].text.find("'tracks.csv' every :::0::0 using 'x_m':'y_m' with lines lw 1.5 title '1 follower'"),
+            std::string::npos);
+  EXPECT_NE(scripts[0].text.find("'' every :::6::6 using 'x_m':'y_m'"), std::string::npos);
   EXPECT_NE(scripts[0].text.find("dt 2 title '2 virtual'"), std::string::npos);
+  EXPECT_NE(scripts[2].text.find("'tracks.csv' every :::0::0 using 't_s':'ax_m_s2'"), std::string::npos);
   EXPECT_EQ(scripts[0].text.find("pdfcairo"), std::string::npos);
   for (int id = 8; id <= 40; ++id) c.agents.push_back(PlotAgent{id, "follower"});
   c.use_tracks = true;

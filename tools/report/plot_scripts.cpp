@@ -1,5 +1,6 @@
 #include "plot_scripts.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <sstream>
@@ -53,21 +54,25 @@ std::string keyLine(size_t entries) {
   return entries > kMaxAgentLines ? "set key off\n" : "set key outside right top spacing 1.1\n";
 }
 
-// One line per agent from a long-format CSV filtered by id. `continues` puts a
-// separator first (the clauses follow others in the same plot command).
-std::string perAgent(const PlotContext& c, const std::string& file, const std::string& x, const std::string& y,
-                     bool continues) {
+// One line per agent from plots/tracks.csv (plot_tracks.hpp): a large swarm
+// in one pass (lc variable, no legend), a small one a titled line per agent
+// reading only its own block. `continues` puts a separator first (the
+// clauses follow others in the same plot command).
+std::string perAgent(const PlotContext& c, const std::string& x, const std::string& y, bool continues) {
   std::ostringstream s;
-  if (c.use_tracks) {  // tracks.csv has the same column names, one block per agent
+  if (c.use_tracks) {
     s << (continues ? ", \\\n     " : "") << "'tracks.csv' using '" << x << "':'" << y
       << "':'id' with lines lw 1 lc variable notitle";
     return s.str();
   }
   bool first = true;
-  for (const PlotAgent& a : c.agents) {
-    s << (first && !continues ? "" : ", \\\n     ") << (first ? quote(file) : "''") << " using (column('id')==" << a.id
-      << " ? column('" << x << "') : NaN):'" << y << "' with lines lw 1.5"
-      << (a.role == "virtual" ? " dt 2" : "") << " title '" << a.id << " " << a.role << "'";
+  for (size_t b = 0; b < c.track_ids.size(); ++b) {
+    const int id = c.track_ids[b];
+    const auto a = std::find_if(c.agents.begin(), c.agents.end(), [&](const PlotAgent& p) { return p.id == id; });
+    const std::string role = a != c.agents.end() ? a->role : "";
+    s << (first && !continues ? "" : ", \\\n     ") << (first ? "'tracks.csv'" : "''") << " every :::" << b << "::" << b
+      << " using '" << x << "':'" << y << "' with lines lw 1.5" << (role == "virtual" ? " dt 2" : "") << " title '"
+      << id << " " << role << "'";
     first = false;
   }
   return s.str();
@@ -93,7 +98,7 @@ PlotScript trajectories(const PlotContext& c, bool pdf) {
                    "(column('yb_m')-column('ya_m')) with vectors nohead lw 1 lc rgb '#a0a0a0' title 'formation'";
               first = false;
             }
-            s << perAgent(c, "../positions.csv", "x_m", "y_m", !first) << "\n";
+            s << perAgent(c, "x_m", "y_m", !first) << "\n";
           })};
 }
 
@@ -130,7 +135,7 @@ PlotScript accelerations(const PlotContext& c, bool pdf) {
               const std::string col = std::string("a") + names[k] + "_m_s2";
               s << "set ylabel 'a_" << names[k] << " [m/s^2]'\n"
                 << (k == axes - 1 ? "set xlabel 't [s]'\n" : "unset xlabel\n")
-                << "plot " << perAgent(c, "../accelerations.csv", "t_s", col, false) << "\n"
+                << "plot " << perAgent(c, "t_s", col, false) << "\n"
                 << "set key off\n";  // one legend for all panels
             }
             s << "unset multiplot\n";

@@ -34,12 +34,14 @@ struct PlotContext {
   std::vector<std::pair<double, double>> avoidance_s;  // [s] episodes to shade
   bool has_obstacles = false;             // ../obstacles.csv has cells
   bool has_snapshots = false;             // ../formation_snapshots.csv has segments
-  bool use_tracks = false;                // many agents: draw them from tracks.csv in one pass (plot_tracks.hpp)
+  std::vector<int> track_ids;             // the agents' blocks in plots/tracks.csv, in file order (plot_tracks.hpp)
+  bool use_tracks = false;                // many agents: draw them from tracks.csv in one pass, no legend
   Eigen::Vector2d xy_min = Eigen::Vector2d::Zero(), xy_max = Eigen::Vector2d::Zero();  // [m] plot window
 };
 
-/// Above this many agents the per-agent lines come from tracks.csv (one gnuplot
-/// pass) instead of filtering the CSV once per agent, and the legend is off.
+/// Above this many agents every agent's line comes from one gnuplot pass over
+/// tracks.csv (decimated) and the legend is off; up to it each agent has its
+/// own titled line from its own block, every sample kept.
 constexpr size_t kMaxAgentLines = 14;
 
 struct PlotScript {

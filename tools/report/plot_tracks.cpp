@@ -17,6 +17,7 @@ void PlotTracks::onFrame(const TickFrame& f) {
     track.push_back(Point{f.utime, *p, pose != f.poses.end() ? pose->second.a_W : Eigen::Vector3d::Constant(kNaN)});
     full = full || static_cast<int>(track.size()) >= max_points_;
   }
+  full = full && tracks_.size() > few_agents_;
   if (!full) return;
   for (auto& [id, track] : tracks_) {  // halve every track: keep the even samples
     size_t kept = 0;
@@ -29,6 +30,7 @@ void PlotTracks::onFrame(const TickFrame& f) {
 void PlotTracks::write(const std::string& path) const {
   CsvFile csv(path, "id,t_s,x_m,y_m,z_m,ax_m_s2,ay_m_s2,az_m_s2");
   for (const auto& [id, track] : tracks_) {
+    if (track.empty()) continue;  // an empty block would end the file's block numbering early
     for (const Point& pt : track) {
       std::fprintf(csv.get(), "%d,%s", id, secondsText(pt.utime).c_str());
       for (int k = 0; k < 3; ++k) csv.field(pt.p_W[k], 4);
@@ -38,6 +40,13 @@ void PlotTracks::write(const std::string& path) const {
     std::fputc('\n', csv.get());
   }
   csv.close();
+}
+
+std::vector<int> PlotTracks::ids() const {
+  std::vector<int> out;
+  for (const auto& [id, track] : tracks_)
+    if (!track.empty()) out.push_back(id);
+  return out;
 }
 
 }  // namespace swarm::report

@@ -24,6 +24,7 @@
 #include "events_csv.hpp"
 #include "formation_snapshots.hpp"
 #include "gnuplot_runner.hpp"
+#include "plot_scripts.hpp"
 #include "metrics_json.hpp"
 #include "report_timing.hpp"
 #include "plot_tracks.hpp"
@@ -143,7 +144,7 @@ int doMain(int argc, char** argv) {
     std::cerr << "swarm-report: " << e.what() << "\n";
     return kExitOutput;
   }
-  PlotTracks tracks;
+  PlotTracks tracks(kMaxAgentLines);
   acc.addObserver(&*series);
   acc.addObserver(&snapshots);
   if (!o.no_plots) acc.addObserver(&tracks);

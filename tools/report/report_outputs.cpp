@@ -80,8 +80,10 @@ PlotOutcome writePlots(const RunMetrics& m, const PlotOptions& o) {
   const std::string plots = o.out_dir + "/plots";
   fs::create_directories(plots, ec);
   if (ec) throw std::runtime_error(plots + ": cannot create: " + ec.message());
-  ctx.use_tracks = ctx.agents.size() > kMaxAgentLines && o.tracks;
-  if (ctx.use_tracks) o.tracks->write(plots + "/tracks.csv");
+  if (!o.tracks) throw std::logic_error("writePlots: no tracks (PlotOptions::tracks)");
+  ctx.use_tracks = ctx.agents.size() > kMaxAgentLines;
+  ctx.track_ids = o.tracks->ids();
+  o.tracks->write(plots + "/tracks.csv");
   std::vector<std::string> names;
   for (const PlotScript& s : plotScripts(ctx, o.pdf)) {
     writeText(plots + "/" + s.name + ".gp", s.text);

@@ -23,7 +23,7 @@ struct PlotOptions {
   std::vector<std::string> search_dirs;     // where a relative world_path may be (log dir, cwd)
   double band_half_height_m = 0.5;          // [m] obstacles this far above/below the flown heights are drawn
   bool has_snapshots = false;               // DIR/formation_snapshots.csv has segments to draw
-  const PlotTracks* tracks = nullptr;       // written to plots/tracks.csv for large swarms
+  const PlotTracks* tracks = nullptr;       // every agent's track, written to plots/tracks.csv (required)
   int jobs = 1;                             // gnuplot processes at a time
 };
 
