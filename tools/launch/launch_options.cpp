@@ -1,6 +1,7 @@
 #include "launch_options.hpp"
 
 #include "bridge/lcm_tools.hpp"
+#include "bridge/process_cli.hpp"
 
 namespace swarm::launch {
 
@@ -12,17 +13,10 @@ std::string LaunchOptions::hostOf(int id) const {
 void addLaunchOptions(CLI::App& app, LaunchOptions& o) {
   o.recorder = bridge::lcm_tools::kLogger;
   app.add_option("scenario", o.scenario, "scenario YAML file")->required();
-  app.add_option("--agents", o.agents, "number of agents (scenarios with a scale: section)");
-  app.add_option("--mode", o.mode, "lockstep or realtime (default: the scenario's)")
-      ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--duration", o.duration_s, "run length [s of simulated time]");
+  bridge::addRunOverrides(app, o.overrides);
   app.add_option("--out", o.out_dir, "run folder (default runs/<name>-<time>)");
   app.add_flag("--render", o.render, "render images after the run (swarm-render)");
   app.add_option("--render-args", o.render_args, "extra arguments for swarm-render, e.g. \"--view chase --video\"");
-  app.add_option("--lcm-url", o.lcm_url, "LCM URL for every process (default: the scenario's)");
-  app.add_option("--auth-key", o.auth_key_file,
-                 "sign and check poses, commands and affine parameters with this shared key file "
-                 "(HMAC-SHA256, replay-protected; for runs across a LAN; default: the scenario's security.auth_key_file)");
   app.add_flag("--no-restart", o.no_restart, "do not restart an agent that dies");
   app.add_option("--restart-delay", o.restart_delay_s, "restart a dead agent after this long [s] (default: the scenario's)")
       ->check(CLI::Range(0.0, 3600.0));

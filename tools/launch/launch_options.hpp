@@ -7,18 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "scenario/scenario.hpp"
+
 namespace swarm::launch {
 
 struct LaunchOptions {
   std::string scenario;
-  std::optional<int> agents;
-  std::string mode;
-  std::optional<double> duration_s;
+  scenario::LoadOptions overrides;  // --agents, --mode, --duration, --lcm-url, --auth-key (bridge/process_cli.hpp)
   std::string out_dir;
   bool render = false;
   std::string render_args;
-  std::optional<std::string> lcm_url;
-  std::optional<std::string> auth_key_file;
   bool no_restart = false;
   std::optional<double> restart_delay_s;
   bool end_on_agent_death = false;

@@ -65,7 +65,7 @@ int LaunchRun::run() {
 // 1. Validate everything before any process starts.
 int LaunchRun::prepare() {
   try {
-    plan_ = validateRun(o_.scenario, o_.agents, o_.mode, o_.duration_s, o_.lcm_url, o_.auth_key_file);
+    plan_ = validateRun(o_.scenario, o_.overrides);
   } catch (const std::exception& e) {
     std::cerr << "swarm-launch: invalid scenario: " << e.what() << "\n";
     return 2;
@@ -133,13 +133,13 @@ int LaunchRun::prepare() {
   formation::saveFormationFile(formation_file, plan_.formation, &plan_.stress);
   common_ = {"--scenario", o_.scenario, "--mode", plan_.mode, "--lcm-url", plan_.lcm_url,
              "--duration", std::to_string(plan_.duration_s), "--formation", formation_file};
-  if (o_.agents) {
+  if (o_.overrides.agents) {
     common_.push_back("--agents");
-    common_.push_back(std::to_string(*o_.agents));
+    common_.push_back(std::to_string(*o_.overrides.agents));
   }
-  if (o_.auth_key_file) {
+  if (o_.overrides.auth_key_file) {
     common_.push_back("--auth-key");
-    common_.push_back(fs::absolute(*o_.auth_key_file).string());
+    common_.push_back(fs::absolute(*o_.overrides.auth_key_file).string());
   }
   return 0;
 }

@@ -9,16 +9,8 @@
 
 namespace swarm::launch {
 
-RunPlan validateRun(const std::string& scenario_path, std::optional<int> agents, const std::string& mode,
-                    std::optional<double> duration_s, std::optional<std::string> lcm_url,
-                    std::optional<std::string> auth_key_file) {
-  scenario::LoadOptions opt;
-  opt.agents = agents;
-  if (!mode.empty()) opt.mode = mode;
-  opt.duration_s = duration_s;
-  opt.lcm_url = lcm_url;
-  opt.auth_key_file = auth_key_file;
-  const scenario::ScenarioSpec spec = bridge::loadScenario(scenario_path, opt);
+RunPlan validateRun(const std::string& scenario_path, const scenario::LoadOptions& overrides) {
+  const scenario::ScenarioSpec spec = bridge::loadScenario(scenario_path, overrides);
   // The same checks the processes make at start, so they cannot fail later.
   const formation::StressDesign design = formation::designStress(spec.formation);
   dynamics::loadAirframeFile(spec.airframe_path);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "formation/formation_spec.hpp"
+#include "scenario/scenario.hpp"
 
 namespace swarm::launch {
 
@@ -28,8 +29,7 @@ struct RunPlan {
   Eigen::MatrixXd stress;              // its designed stress, written for the processes
 };
 
-RunPlan validateRun(const std::string& scenario_path, std::optional<int> agents, const std::string& mode,
-                    std::optional<double> duration_s, std::optional<std::string> lcm_url,
-                    std::optional<std::string> auth_key_file = std::nullopt);
+/// `overrides`: what the command line overrides (--agents, --mode, --duration, --lcm-url, --auth-key).
+RunPlan validateRun(const std::string& scenario_path, const scenario::LoadOptions& overrides);
 
 }  // namespace swarm::launch
