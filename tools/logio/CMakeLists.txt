@@ -5,7 +5,7 @@
 # core/formation's target function) that the tools share. Used by
 # swarm-report, swarm-render, swarm-timing, swarm-launch's audit, the replay
 # tools and the tests.
-add_library(swarm_logio log_reader.cpp run_decoder.cpp run_timeline.cpp log_drain.cpp channel_audit.cpp
+add_library(swarm_logio log_reader.cpp run_decoder.cpp run_timeline.cpp log_drain.cpp log_tail.cpp channel_audit.cpp
   status_totals.cpp formation_target.cpp)
 target_include_directories(swarm_logio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(swarm_logio PUBLIC swarm_bridge swarm_lcmtypes swarm_common swarm_formation Eigen3::Eigen

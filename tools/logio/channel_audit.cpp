@@ -1,12 +1,14 @@
 #include "channel_audit.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <set>
 
 #include "bridge/channels.hpp"
 #include "bridge/publish_report.hpp"
 #include "log_drain.hpp"
+#include "log_tail.hpp"
 #include "run_timeline.hpp"
 
 namespace swarm::logio {
@@ -103,12 +105,37 @@ ChannelAudit auditChannels(const std::string& log_path, const std::vector<Expect
 
 ChannelAudit auditWhenRecorded(const std::string& log_path, const std::vector<ExpectedReport>& expected,
                                double quiet_s, double max_s) {
-  ChannelAudit a;
-  const auto recorded = [&] {
-    a = auditChannels(log_path, expected);
-    return a.missing == 0 || !a.log_error.empty();
+  // First wait cheaply: count the log's events per channel from their headers
+  // as the file grows, until each channel holds what its publishers report
+  // (a duplicate counts too, so the full pass below has the last word).
+  std::map<std::string, int64_t> published;
+  for (const ExpectedReport& e : expected) {
+    try {
+      for (const auto& [ch, n] : bridge::readPublishReport(e.path).channels) published[ch] += n.sent;
+    } catch (const std::exception&) {
+      // missing or unreadable: the full audit names it
+    }
+  }
+  LogTail tail(log_path);
+  const auto all_counted = [&] {
+    if (!tail.update()) return true;  // not followable: the full audit reports the damage
+    for (const auto& [ch, n] : published)
+      if (tail.count(ch) < n) return false;
+    return true;
   };
-  if (waitOnLog(log_path, quiet_s, max_s, recorded, 0.1) == LogWait::kTimedOut) a.recorder_still_writing = true;
+  const auto started = std::chrono::steady_clock::now();
+  LogWait w = waitOnLog(log_path, quiet_s, max_s, all_counted, 0.02);
+  ChannelAudit a = auditChannels(log_path, expected);
+  if (w == LogWait::kDone && a.missing > 0 && a.log_error.empty()) {
+    // Counted but not all there (duplicates stood in for the missing): wait as before.
+    const double left_s = max_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const auto recorded = [&] {
+      a = auditChannels(log_path, expected);
+      return a.missing == 0 || !a.log_error.empty();
+    };
+    w = waitOnLog(log_path, quiet_s, std::max(0.0, left_s), recorded, 0.1);
+  }
+  if (w == LogWait::kTimedOut) a.recorder_still_writing = true;
   return a;
 }
 

@@ -75,11 +75,14 @@ struct ChannelAudit {
 ChannelAudit auditChannels(const std::string& log_path, const std::vector<ExpectedReport>& expected);
 
 /// The audit of a log the recorder may still be writing (every publisher has
-/// exited, so its report is final): repeats auditChannels until nothing
-/// published is missing, or the log has not grown for `quiet_s` [s] (what is
-/// missing then is lost, not late), or `max_s` [s] have passed (then
-/// recorder_still_writing is set). Waiting for the messages rather than for a
-/// quiet file: foreign traffic on the URL keeps a file growing forever.
+/// exited, so its report is final): waits, counting the log's events per
+/// channel from their headers as it grows (log_tail.hpp), until every channel
+/// holds what was published on it, or the log has not grown for `quiet_s` [s]
+/// (what is missing then is lost, not late), or `max_s` [s] have passed (then
+/// recorder_still_writing is set); then audits it in full (auditChannels), and
+/// when duplicates made the count look complete, repeats the full audit until
+/// nothing is missing or the same limits. Waiting for the messages rather than
+/// for a quiet file: foreign traffic on the URL keeps a file growing forever.
 ChannelAudit auditWhenRecorded(const std::string& log_path, const std::vector<ExpectedReport>& expected,
                                double quiet_s, double max_s);
 
