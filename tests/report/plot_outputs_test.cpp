@@ -55,13 +55,22 @@ TEST(PlotTracks, TracksAreDecimatedAndGroupedByAgent) {
 
 TEST(PlotTracks, ASmallSwarmKeepsEverySampleInBlocksByAgent) {
   TempDir dir("tracks_small");
-  PlotTracks tracks(/*few_agents=*/14, /*max_points=*/100);
+  PlotTracks tracks(/*few_agents=*/14, /*max_points=*/100, /*max_points_few=*/20000);
   for (int64_t k = 0; k < 5000; ++k) tracks.onFrame(frame(k, 3));
   tracks.write(dir / "tracks.csv");
   const auto rows = lines(readFile(dir / "tracks.csv"));
   EXPECT_EQ(rows.size(), 1u + 3 * (5000 + 1));  // header, then each agent's 5000 samples and a blank line
   EXPECT_EQ(tracks.ids(), (std::vector<int>{1, 2, 3}));
   EXPECT_EQ(rows[1 + 5001].substr(0, 11), "2,0.000000,");  // agent 2's block follows agent 1's
+
+  // A longer flight than the small swarm's budget keeps every 2nd sample, 4th, ...
+  PlotTracks longer(/*few_agents=*/14, /*max_points=*/100, /*max_points_few=*/2000);
+  for (int64_t k = 0; k < 5000; ++k) longer.onFrame(frame(k, 3));
+  longer.write(dir / "longer.csv");
+  const auto rows_longer = lines(readFile(dir / "longer.csv"));
+  const size_t per_agent = (rows_longer.size() - 1 - 3) / 3;
+  EXPECT_LE(per_agent, 2000u);
+  EXPECT_GE(per_agent, 1000u);
 }
 
 TEST(PlotScripts, FewAgentsReadTheirOwnBlockManyDrawInOnePass) {

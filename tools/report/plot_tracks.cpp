@@ -10,14 +10,14 @@ void PlotTracks::onFrame(const TickFrame& f) {
   bool full = false;
   for (const auto& entry : f.states) tracks_[entry.first];
   for (const auto& entry : f.poses) tracks_[entry.first];
+  const int limit = tracks_.size() > few_agents_ ? max_points_ : max_points_few_;
   for (auto& [id, track] : tracks_) {
     const Eigen::Vector3d* p = f.position(id);
     if (!p) continue;
     const auto pose = f.poses.find(id);
     track.push_back(Point{f.utime, *p, pose != f.poses.end() ? pose->second.a_W : Eigen::Vector3d::Constant(kNaN)});
-    full = full || static_cast<int>(track.size()) >= max_points_;
+    full = full || static_cast<int>(track.size()) >= limit;
   }
-  full = full && tracks_.size() > few_agents_;
   if (!full) return;
   for (auto& [id, track] : tracks_) {  // halve every track: keep the even samples
     size_t kept = 0;
