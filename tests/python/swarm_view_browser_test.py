@@ -13,6 +13,7 @@ attached, then the same flight's log played back.
 import json
 import os
 import signal
+import socket
 import subprocess
 import sys
 import time
@@ -55,6 +56,13 @@ def poses_by_tick(log):
     frames = read_log(log, channels={f"SWARM_POSE_{i}" for i in ROLES})
     return {i: {int(r.tick): (r.p_W_0, r.p_W_1, r.p_W_2) for r in frames[f"SWARM_POSE_{i}"].itertuples()}
             for i in ROLES}
+
+
+def port_open(port):
+    """Whether something accepts TCP connections on 127.0.0.1:port."""
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+        sock.settimeout(0.5)
+        return sock.connect_ex(("127.0.0.1", port)) == 0
 
 
 def matches_log(sample, poses):
@@ -168,17 +176,22 @@ page.close()
 stop_process(view, "swarm-view (log)", signal.SIGINT)
 
 # swarm-launch --view: the launcher runs the view on the run's own URL and
-# stops it with the run. The page keeps trying until the server is up; in
-# real time, so that a page slowed by a loaded machine still sees the flight.
+# stops it with the run; in real time, so that a page slowed by a loaded
+# machine still sees the flight. The page is loaded once, when the server
+# accepts connections: reloading it every few seconds until it connects
+# never let a loaded machine finish loading three.js (1.2 MB).
 page = Page()
 out = os.path.join(a.out, "launch_view")
 launch = subprocess.Popen([f"{a.bin}/swarm-launch", os.path.join(a.src, "config/scenarios/paper_free_space.yaml"),
                            "--mode", "realtime", "--duration", "10", "--view", str(PORT + 1), "--out", out, "--quiet"],
                           stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+while launch.poll() is None and not port_open(PORT + 1):
+    time.sleep(0.1)
 connected = None
-while launch.poll() is None and not connected:
+if launch.poll() is None:
     page.navigate(f"http://127.0.0.1:{PORT + 1}/")
-    connected = page.wait_for("window.swarmState && swarmState.connected", 3.0)
+    connected = page.wait_for("window.swarmState && swarmState.connected", 20.0)
+check(connected is True, f"the launcher's page connected to /ws while the run flew ({connected})")
 seen = page.wait_for("Object.keys(swarmState.agents).length", 30) if connected else None
 launch.wait()
 check(launch.returncode == 0, f"swarm-launch --view {PORT + 1}: exit {launch.returncode}")
