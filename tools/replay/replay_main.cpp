@@ -29,7 +29,7 @@
 #include "bridge/lcm_tools.hpp"
 #include "bridge/runtime.hpp"
 #include "child_process.hpp"
-#include "log_drain.hpp"
+#include "channel_audit.hpp"
 #include "log_reader.hpp"
 #include "paced_player.hpp"
 #include "scenario/scenario.hpp"
@@ -116,8 +116,11 @@ int doMain(int argc, char** argv) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   swarm::process::SpawnOptions agent_opt;
   agent_opt.output_path = out_dir + "/agent.log";
+  const std::string agent_report = out_dir + "/agent-published.json";
+  fs::remove(agent_report);
   const pid_t agent = swarm::process::spawn({agent_bin, "--scenario", scenario, "--formation", formation, "--id",
-                                             std::to_string(id), "--mode", "lockstep", "--lcm-url", url},
+                                             std::to_string(id), "--mode", "lockstep", "--lcm-url", url,
+                                             "--publish-report", agent_report},
                                             agent_opt);
   // Replay only once the agent says it is subscribed (STATE_READY).
   {
@@ -143,7 +146,13 @@ int doMain(int argc, char** argv) {
   play.answer_timeout_s = answer_timeout_s;
   const swarm::replay::PacedReplayStats ps = swarm::replay::playPaced(play, swarm::bridge::stopRequested);
   const int agent_rc = waitFor(agent, 10);
-  swarm::logio::waitForLogToSettle(out_log, 0.3, 10.0);  // the logger writes the agent's last messages
+  // The logger lags behind a replay that runs as fast as the agent answers:
+  // stop it once its log holds everything the agent reports having published
+  // (a quiet log is no proof: a loaded machine can stall the logger longer
+  // than any quiet period; it cut a replay's log at half its commands).
+  const swarm::logio::ChannelAudit logged =
+      swarm::logio::auditWhenRecorded(out_log, {{"agent-" + std::to_string(id), agent_report}}, 2.0, 60.0);
+  if (!logged.complete()) std::cerr << "swarm-replay-agent: the replay's log: " << logged.summary() << "\n";
   kill(logger, SIGINT);
   waitFor(logger, 10);
   std::cout << "replayed " << log << " into agent " << id << " (" << agent_bin << "): " << ps.published
