@@ -29,8 +29,4 @@ LogWait waitOnLog(const std::string& path, double quiet_s, double max_s, const s
   }
 }
 
-bool waitForLogToSettle(const std::string& path, double quiet_s, double max_s) {
-  return waitOnLog(path, quiet_s, max_s, nullptr, 0.05) != LogWait::kTimedOut;
-}
-
 }  // namespace swarm::logio
