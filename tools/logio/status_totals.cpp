@@ -3,33 +3,17 @@
 namespace swarm::logio {
 
 AgentCounters& AgentCounters::operator+=(const AgentCounters& o) {
-  ticks += o.ticks;
-  deadline_misses += o.deadline_misses;
-  msgs_received += o.msgs_received;
-  msgs_sent += o.msgs_sent;
-  msgs_rejected += o.msgs_rejected;
-  msgs_lost += o.msgs_lost;
-  msgs_late += o.msgs_late;
-  msgs_duplicate += o.msgs_duplicate;
-  msgs_publish_failed += o.msgs_publish_failed;
-  deadlines_skipped += o.deadlines_skipped;
-  barrier_timeouts += o.barrier_timeouts;
+#define SWARM_ADD_COUNTER(name) name += o.name;
+  SWARM_AGENT_COUNTERS(SWARM_ADD_COUNTER)
+#undef SWARM_ADD_COUNTER
   return *this;
 }
 
 AgentCounters countersOf(const swarmmsg::agent_status_t& m) {
   AgentCounters c;
-  c.ticks = m.ticks;
-  c.deadline_misses = m.deadline_misses;
-  c.msgs_received = m.msgs_received;
-  c.msgs_sent = m.msgs_sent;
-  c.msgs_rejected = m.msgs_rejected;
-  c.msgs_lost = m.msgs_lost;
-  c.msgs_late = m.msgs_late;
-  c.msgs_duplicate = m.msgs_duplicate;
-  c.msgs_publish_failed = m.msgs_publish_failed;
-  c.deadlines_skipped = m.deadlines_skipped;
-  c.barrier_timeouts = m.barrier_timeouts;
+#define SWARM_READ_COUNTER(name) c.name = m.name;
+  SWARM_AGENT_COUNTERS(SWARM_READ_COUNTER)
+#undef SWARM_READ_COUNTER
   return c;
 }
 

@@ -12,18 +12,26 @@
 
 namespace swarm::logio {
 
+/// The counters AgentCounters holds: each an int64_t field named as in
+/// agent_status_t. One list, so that adding a counter declares it, sums it
+/// (operator+=) and reads it from the message (countersOf) at once.
+#define SWARM_AGENT_COUNTERS(X) \
+  X(ticks)                      \
+  X(deadline_misses)            \
+  X(msgs_received)              \
+  X(msgs_sent)                  \
+  X(msgs_rejected)              \
+  X(msgs_lost)                  \
+  X(msgs_late)                  \
+  X(msgs_duplicate)             \
+  X(msgs_publish_failed)        \
+  X(deadlines_skipped)          \
+  X(barrier_timeouts)
+
 struct AgentCounters {
-  int64_t ticks = 0;
-  int64_t deadline_misses = 0;
-  int64_t msgs_received = 0;
-  int64_t msgs_sent = 0;
-  int64_t msgs_rejected = 0;
-  int64_t msgs_lost = 0;
-  int64_t msgs_late = 0;
-  int64_t msgs_duplicate = 0;
-  int64_t msgs_publish_failed = 0;
-  int64_t deadlines_skipped = 0;
-  int64_t barrier_timeouts = 0;
+#define SWARM_AGENT_COUNTER_FIELD(name) int64_t name = 0;
+  SWARM_AGENT_COUNTERS(SWARM_AGENT_COUNTER_FIELD)
+#undef SWARM_AGENT_COUNTER_FIELD
   AgentCounters& operator+=(const AgentCounters& o);
 };
 
