@@ -47,6 +47,26 @@ Eigen::Vector3d vec(const double (&a)[3]) { return Eigen::Vector3d(a[0], a[1], a
 void put(double (&a)[3], const Eigen::Vector3d& v) {
   for (int i = 0; i < 3; ++i) a[i] = v[i];
 }
+// LCM arrays are row-major: a[row][col].
+Eigen::Matrix3d mat(const double (&a)[3][3]) {
+  Eigen::Matrix3d M;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) M(r, c) = a[r][c];
+  return M;
+}
+void put(double (&a)[3][3], const Eigen::Matrix3d& M) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) a[r][c] = M(r, c);
+}
+
+// The stamp every sequenced message (pose, affine) carries the same way in
+// its core struct and on the wire.
+template <typename To, typename From>
+void copyStamp(To& to, const From& from) {
+  to.utime = from.utime;
+  to.tick = from.tick;
+  to.seq = from.seq;
+}
 
 }  // namespace
 
@@ -234,9 +254,7 @@ swarmmsg::command_t toCommandMsg(const simulation::Command& cmd, int drone_id, i
 
 swarmmsg::agent_pose_t toPoseMsg(const autonomy::PoseMessage& p) {
   swarmmsg::agent_pose_t m{};
-  m.utime = p.utime;
-  m.tick = p.tick;
-  m.seq = p.seq;
+  copyStamp(m, p);
   m.agent_id = p.agent_id;
   m.role = static_cast<int8_t>(p.role);
   m.flags = static_cast<int8_t>(p.flags);
@@ -249,9 +267,7 @@ swarmmsg::agent_pose_t toPoseMsg(const autonomy::PoseMessage& p) {
 
 autonomy::PoseMessage fromPoseMsg(const swarmmsg::agent_pose_t& m) {
   autonomy::PoseMessage p;
-  p.utime = m.utime;
-  p.tick = m.tick;
-  p.seq = m.seq;
+  copyStamp(p, m);
   p.agent_id = m.agent_id;
   p.role = m.role;
   p.flags = m.flags;
@@ -264,41 +280,29 @@ autonomy::PoseMessage fromPoseMsg(const swarmmsg::agent_pose_t& m) {
 
 swarmmsg::affine_t toAffineMsg(const autonomy::AffineMessage& a) {
   swarmmsg::affine_t m{};
-  m.utime = a.utime;
-  m.tick = a.tick;
-  m.seq = a.seq;
+  copyStamp(m, a);
   m.source_id = a.source_id;
   m.dimension = static_cast<int8_t>(a.dimension);
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      m.A[r][c] = a.s.A(r, c);
-      m.A_dot[r][c] = a.s.A_dot(r, c);
-      m.A_ddot[r][c] = a.s.A_ddot(r, c);
-    }
-    m.b[r] = a.s.b[r];
-    m.b_dot[r] = a.s.b_dot[r];
-    m.b_ddot[r] = a.s.b_ddot[r];
-  }
+  put(m.A, a.s.A);
+  put(m.A_dot, a.s.A_dot);
+  put(m.A_ddot, a.s.A_ddot);
+  put(m.b, a.s.b);
+  put(m.b_dot, a.s.b_dot);
+  put(m.b_ddot, a.s.b_ddot);
   return m;
 }
 
 autonomy::AffineMessage fromAffineMsg(const swarmmsg::affine_t& m) {
   autonomy::AffineMessage a;
-  a.utime = m.utime;
-  a.tick = m.tick;
-  a.seq = m.seq;
+  copyStamp(a, m);
   a.source_id = m.source_id;
   a.dimension = m.dimension;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) {
-      a.s.A(r, c) = m.A[r][c];
-      a.s.A_dot(r, c) = m.A_dot[r][c];
-      a.s.A_ddot(r, c) = m.A_ddot[r][c];
-    }
-    a.s.b[r] = m.b[r];
-    a.s.b_dot[r] = m.b_dot[r];
-    a.s.b_ddot[r] = m.b_ddot[r];
-  }
+  a.s.A = mat(m.A);
+  a.s.A_dot = mat(m.A_dot);
+  a.s.A_ddot = mat(m.A_ddot);
+  a.s.b = vec(m.b);
+  a.s.b_dot = vec(m.b_dot);
+  a.s.b_ddot = vec(m.b_ddot);
   return a;
 }
 

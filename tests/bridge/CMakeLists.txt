@@ -11,3 +11,6 @@ foreach(t MessagesPublishedByLcmArriveInOrderWithTheKernelsStamp LongMessagesAre
            COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:direct_receive_test> --gtest_filter=DirectReceive.${t})
   set_tests_properties(DirectReceive.${t} PROPERTIES LABELS "system" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")
 endforeach()
+
+# The pose and affine conversions' wire layout and round trip.
+swarm_add_gtest(NAME conversions_test SOURCES conversions_test.cpp LIBS swarm_conversions)
