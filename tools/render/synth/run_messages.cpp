@@ -9,13 +9,28 @@ void copy3(double* dst, const Eigen::Vector3d& v) {
   dst[2] = v.z();
 }
 
+// A zeroed message with its simulation time [us] and tick.
+template <typename Msg>
+Msg stamped(int64_t tick, int64_t utime) {
+  Msg m{};
+  m.utime = utime;
+  m.tick = tick;
+  return m;
+}
+
+// Pose and affine messages come one a tick, so their sequence number is the tick.
+template <typename Msg>
+Msg sequenced(int64_t tick, int64_t utime) {
+  Msg m = stamped<Msg>(tick, utime);
+  m.seq = tick;
+  return m;
+}
+
 }  // namespace
 
 swarmmsg::drone_state_t flyingState(int64_t tick, int64_t utime, int drone_id, const Eigen::Vector3d& p_W,
                                     const Eigen::Vector3d& v_W, float clearance_m) {
-  swarmmsg::drone_state_t s{};
-  s.utime = utime;
-  s.tick = tick;
+  auto s = stamped<swarmmsg::drone_state_t>(tick, utime);
   s.drone_id = drone_id;
   copy3(s.p_W, p_W);
   copy3(s.v_W, v_W);
@@ -28,9 +43,7 @@ swarmmsg::drone_state_t flyingState(int64_t tick, int64_t utime, int drone_id, c
 }
 
 swarmmsg::range_scan_t emptyScan(const swarmmsg::drone_state_t& state, float max_range_m) {
-  swarmmsg::range_scan_t r{};
-  r.utime = state.utime;
-  r.tick = state.tick;
+  auto r = stamped<swarmmsg::range_scan_t>(state.tick, state.utime);
   r.drone_id = state.drone_id;
   for (int i = 0; i < 3; ++i) r.origin_W[i] = state.p_W[i];
   r.max_range_m = max_range_m;
@@ -50,9 +63,7 @@ void addBeam(swarmmsg::range_scan_t& scan, const Eigen::Vector3f& dir_W, float r
 }
 
 swarmmsg::drone_sense_t senseOf(const swarmmsg::drone_state_t& state, const swarmmsg::range_scan_t& scan) {
-  swarmmsg::drone_sense_t sense{};
-  sense.utime = state.utime;
-  sense.tick = state.tick;
+  auto sense = stamped<swarmmsg::drone_sense_t>(state.tick, state.utime);
   sense.drone_id = state.drone_id;
   sense.state = state;
   sense.scan = scan;
@@ -60,9 +71,7 @@ swarmmsg::drone_sense_t senseOf(const swarmmsg::drone_state_t& state, const swar
 }
 
 swarmmsg::sim_tick_t lockstepTick(int64_t tick, int64_t utime, int64_t wall_utime, int32_t dt_control_us, bool running) {
-  swarmmsg::sim_tick_t t{};
-  t.utime = utime;
-  t.tick = tick;
+  auto t = stamped<swarmmsg::sim_tick_t>(tick, utime);
   t.wall_utime = wall_utime;
   t.dt_control_us = dt_control_us;
   t.lockstep = 1;
@@ -72,10 +81,7 @@ swarmmsg::sim_tick_t lockstepTick(int64_t tick, int64_t utime, int64_t wall_utim
 
 swarmmsg::agent_pose_t airbornePose(int64_t tick, int64_t utime, int agent_id, int8_t role, const Eigen::Vector3d& p_W,
                                     const Eigen::Vector3d& v_W) {
-  swarmmsg::agent_pose_t p{};
-  p.utime = utime;
-  p.tick = tick;
-  p.seq = tick;
+  auto p = sequenced<swarmmsg::agent_pose_t>(tick, utime);
   p.agent_id = agent_id;
   p.role = role;
   p.flags = swarmmsg::agent_pose_t::FLAG_AIRBORNE;
@@ -86,10 +92,7 @@ swarmmsg::agent_pose_t airbornePose(int64_t tick, int64_t utime, int agent_id, i
 
 swarmmsg::affine_t identityAffine(int64_t tick, int64_t utime, int source_id, int dimension, const Eigen::Vector3d& b,
                                   const Eigen::Vector3d& b_dot) {
-  swarmmsg::affine_t af{};
-  af.utime = utime;
-  af.tick = tick;
-  af.seq = tick;
+  auto af = sequenced<swarmmsg::affine_t>(tick, utime);
   af.source_id = source_id;
   af.dimension = static_cast<int8_t>(dimension);
   for (int i = 0; i < 3; ++i) af.A[i][i] = 1.0;
