@@ -16,12 +16,18 @@ SequenceCounts feed(const std::vector<int64_t>& seqs) {
   return t.counts();
 }
 
+// Lost, late and duplicate are three separate counts: checked together, so
+// that a failure shows where an arrival was counted instead.
+::testing::AssertionResult countsAre(const SequenceCounts& c, int64_t lost, int64_t late, int64_t duplicate) {
+  if (c.lost == lost && c.late == late && c.duplicate == duplicate) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "lost/late/duplicate " << c.lost << "/" << c.late << "/" << c.duplicate
+                                       << ", expected " << lost << "/" << late << "/" << duplicate;
+}
+
 TEST(SequenceTracker, InOrderCountsNothing) {
   const SequenceCounts c = feed({0, 1, 2, 3, 4});
   EXPECT_EQ(c.received, 5);
-  EXPECT_EQ(c.lost, 0);
-  EXPECT_EQ(c.late, 0);
-  EXPECT_EQ(c.duplicate, 0);
+  EXPECT_TRUE(countsAre(c, 0, 0, 0));
 }
 
 TEST(SequenceTracker, AHoleIsLost) {
@@ -37,9 +43,7 @@ TEST(SequenceTracker, APacketOvertakenIsLateNotLost) {
   EXPECT_EQ(t.counts().lost, 1);  // 1 is missing for now
   EXPECT_EQ(t.observe(1), SeqArrival::kLate);
   EXPECT_EQ(t.observe(3), SeqArrival::kNext);
-  EXPECT_EQ(t.counts().lost, 0);
-  EXPECT_EQ(t.counts().late, 1);
-  EXPECT_EQ(t.counts().duplicate, 0);
+  EXPECT_TRUE(countsAre(t.counts(), 0, 1, 0));
 }
 
 TEST(SequenceTracker, TheFirstPacketOvertakenIsLateNotLost) {
@@ -56,24 +60,18 @@ TEST(SequenceTracker, ARepeatIsADuplicateEvenWhenItComesLate) {
   for (int64_t s : {0, 1, 2}) t.observe(s);
   EXPECT_EQ(t.observe(2), SeqArrival::kDuplicate);
   EXPECT_EQ(t.observe(1), SeqArrival::kDuplicate);
-  EXPECT_EQ(t.counts().duplicate, 2);
-  EXPECT_EQ(t.counts().late, 0);
-  EXPECT_EQ(t.counts().lost, 0);
+  EXPECT_TRUE(countsAre(t.counts(), 0, 0, 2));
 }
 
 TEST(SequenceTracker, ALatePacketDeliveredTwiceIsLateThenDuplicate) {
   const SequenceCounts c = feed({0, 3, 1, 1, 2, 4});
-  EXPECT_EQ(c.late, 2);       // 1 and 2
-  EXPECT_EQ(c.duplicate, 1);  // the second 1
-  EXPECT_EQ(c.lost, 0);
+  EXPECT_TRUE(countsAre(c, 0, 2, 1));  // late: 1 and 2; duplicate: the second 1
 }
 
 TEST(SequenceTracker, MixedLossReorderingAndDuplication) {
   // 5 never arrives, 7 overtaken by 8, 9 twice.
   const SequenceCounts c = feed({0, 1, 2, 3, 4, 6, 8, 7, 9, 9, 10});
-  EXPECT_EQ(c.lost, 1);
-  EXPECT_EQ(c.late, 1);
-  EXPECT_EQ(c.duplicate, 1);
+  EXPECT_TRUE(countsAre(c, 1, 1, 1));
   EXPECT_EQ(c.received, 11);
 }
 
@@ -86,9 +84,8 @@ TEST(SequenceTracker, ReorderingOverAWholeRunLosesNothing) {
     for (int64_t k = 3; k < 10; ++k) order.push_back(s + k);
   }
   const SequenceCounts c = feed(order);
-  EXPECT_EQ(c.lost, 0);
-  EXPECT_EQ(c.late, 1000);  // every held packet (the stream starts at 1: 0 itself comes late)
-  EXPECT_EQ(c.duplicate, 0);
+  // Late: every held packet (the stream starts at 1: 0 itself comes late).
+  EXPECT_TRUE(countsAre(c, 0, 1000, 0));
 }
 
 TEST(SequenceTracker, ASenderStartingAgainIsNotALoss) {
@@ -96,9 +93,7 @@ TEST(SequenceTracker, ASenderStartingAgainIsNotALoss) {
   for (int64_t s = 0; s < 2 * SequenceTracker::kWindow; ++s) t.observe(s);
   EXPECT_EQ(t.observe(0), SeqArrival::kRestart);  // far below the window: began again
   EXPECT_EQ(t.observe(1), SeqArrival::kNext);
-  EXPECT_EQ(t.counts().lost, 0);
-  EXPECT_EQ(t.counts().late, 0);
-  EXPECT_EQ(t.counts().duplicate, 0);
+  EXPECT_TRUE(countsAre(t.counts(), 0, 0, 0));
   EXPECT_EQ(t.counts().restarts, 1);
 }
 
@@ -118,9 +113,7 @@ TEST(SequenceTracker, ALowerNumberForANewerTickIsARestartAnOlderTickIsLate) {
   EXPECT_EQ(t.observe(0, 400), SeqArrival::kRestart) << "a restarted sender numbers from 0 for later ticks";
   EXPECT_EQ(t.observe(2, 402), SeqArrival::kAfterHole);
   EXPECT_EQ(t.observe(1, 401), SeqArrival::kLate);
-  EXPECT_EQ(t.counts().lost, 0);
-  EXPECT_EQ(t.counts().late, 1);
-  EXPECT_EQ(t.counts().duplicate, 1);
+  EXPECT_TRUE(countsAre(t.counts(), 0, 1, 1));
   EXPECT_EQ(t.counts().restarts, 1);
 }
 
@@ -136,9 +129,7 @@ TEST(SequenceTracker, NumbersAtTheEndsOfTheRangeAreRestartsNotOverflows) {
   constexpr int64_t kMin = std::numeric_limits<int64_t>::min(), kMax = std::numeric_limits<int64_t>::max();
   const SequenceCounts c = feed({0, 1, kMin, 3576497602213798272, kMin + 1, kMax, 2, 3});
   EXPECT_EQ(c.received, 8);
-  EXPECT_EQ(c.lost, 0);
-  EXPECT_EQ(c.late, 0);
-  EXPECT_EQ(c.duplicate, 0);
+  EXPECT_TRUE(countsAre(c, 0, 0, 0));
   EXPECT_EQ(c.restarts, 5);  // each jump of more than kMaxHole, up or down (the last, 2 -> 3, is next)
 }
 
@@ -170,9 +161,7 @@ TEST(SequenceTracker, CountsAdd) {
   SequenceCounts a = feed({0, 2, 1});
   a += feed({0, 0, 3});
   EXPECT_EQ(a.received, 6);
-  EXPECT_EQ(a.late, 1);
-  EXPECT_EQ(a.duplicate, 1);
-  EXPECT_EQ(a.lost, 2);
+  EXPECT_TRUE(countsAre(a, 2, 1, 1));
 }
 
 }  // namespace
