@@ -1,4 +1,2 @@
 # Shared pure helpers: strict config reading, histograms, the sequence-number rule. No middleware, no clock.
-add_library(swarm_common config.cpp histogram.cpp sequence_tracker.cpp)
-target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swarm_common PUBLIC yaml-cpp)
+swarm_pure_library(swarm_common SOURCES config.cpp histogram.cpp sequence_tracker.cpp LIBS yaml-cpp)

@@ -2,7 +2,8 @@
 # affine targets and maneuvers, the paper's leader/follower laws, avoidance
 # terms and virtual leaders. Pure library: Eigen + swarm_common (strict YAML),
 # no middleware, no clock (time is always an argument).
-add_library(swarm_formation
+swarm_pure_library(swarm_formation
+  SOURCES
   formation_spec.cpp
   formation_writer.cpp
   stress_space.cpp
@@ -19,6 +20,5 @@ add_library(swarm_formation
   virtual_leader.cpp
   safety_filter.cpp
   shape_planner.cpp
-  wing_span.cpp)
-target_include_directories(swarm_formation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(swarm_formation PUBLIC swarm_common Eigen3::Eigen)
+  wing_span.cpp
+  LIBS swarm_common Eigen3::Eigen)
