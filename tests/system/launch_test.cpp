@@ -47,40 +47,55 @@ void expectEveryAgentLogged(const std::string& log, double duration_s) {
   EXPECT_GE(counts.at("SWARM_AFFINE"), ticks - 5);
 }
 
+// A flight of the paper's formation that ended cleanly: its folder, the
+// launcher's result and the report's metrics.json.
+struct Flight {
+  std::string dir;
+  RunResult run;
+  nlohmann::json metrics;
+};
+
+// Flies kScenario with `args` into a fresh folder named `name`. A fatal
+// failure when the launcher fails (call it in ASSERT_NO_FATAL_FAILURE).
+void fly(const std::string& name, const std::vector<std::string>& args, Flight& f) {
+  f.dir = freshDir(name);
+  std::vector<std::string> all = {source(kScenario)};
+  all.insert(all.end(), args.begin(), args.end());
+  f.run = runLaunch(all, f.dir);
+  ASSERT_EQ(f.run.exit_code, 0) << f.run.output;
+  f.metrics = readJson(f.dir + "/metrics.json");
+}
+
 TEST(Launch, LockstepFormationConverges) {
-  const std::string dir = freshDir("lockstep_converges");
-  const RunResult r = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", "25"}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json m = readJson(dir + "/metrics.json");
-  expectConverged(m, 20.0);
-  EXPECT_EQ(m["agents"].get<int>(), 7);
-  EXPECT_EQ(m["physical_drones"].get<int>(), 5);
-  expectEveryAgentLogged(dir + "/swarm.lcmlog", 25.0);
+  Flight f;
+  ASSERT_NO_FATAL_FAILURE(fly("lockstep_converges", {"--mode", "lockstep", "--duration", "25"}, f));
+  expectConverged(f.metrics, 20.0);
+  EXPECT_EQ(f.metrics["agents"].get<int>(), 7);
+  EXPECT_EQ(f.metrics["physical_drones"].get<int>(), 5);
+  expectEveryAgentLogged(f.dir + "/swarm.lcmlog", 25.0);
   EXPECT_TRUE(waitNoProcesses("swarm-", 5.0));
   EXPECT_TRUE(waitNoProcesses("lcm-logger", 5.0));
 }
 
 TEST(Launch, RealtimeFormationConverges) {
-  const std::string dir = freshDir("realtime_converges");
-  const RunResult r = runLaunch({source(kScenario), "--mode", "realtime", "--duration", "20"}, dir);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json m = readJson(dir + "/metrics.json");
-  expectConverged(m, 18.0);
-  expectEveryAgentLogged(dir + "/swarm.lcmlog", 19.0);
+  Flight f;
+  ASSERT_NO_FATAL_FAILURE(fly("realtime_converges", {"--mode", "realtime", "--duration", "20"}, f));
+  expectConverged(f.metrics, 18.0);
+  expectEveryAgentLogged(f.dir + "/swarm.lcmlog", 19.0);
   // Real time: 20 s of flight take about 20 s of wall time.
-  EXPECT_GT(r.wall_s, 19.0);
+  EXPECT_GT(f.run.wall_s, 19.0);
   EXPECT_TRUE(waitNoProcesses("swarm-", 5.0));
 }
 
 TEST(Launch, AuthKeyFlagSignsEveryPoseCommandAndAffine) {
   // --auth-key reaches every process: the log holds the signed envelopes (the
   // report unwraps them), and the signed run still converges.
-  const std::string dir = freshDir("auth_key_flag");
-  const RunResult r = runLaunch({source(kScenario), "--mode", "lockstep", "--duration", "12", "--auth-key",
-                                 source("config/keys/TEST-ONLY-signed_lan.hmac-key.hex")},
-                                dir);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  const nlohmann::json m = readJson(dir + "/metrics.json");
+  Flight f;
+  ASSERT_NO_FATAL_FAILURE(fly("auth_key_flag",
+                              {"--mode", "lockstep", "--duration", "12", "--auth-key",
+                               source("config/keys/TEST-ONLY-signed_lan.hmac-key.hex")},
+                              f));
+  const nlohmann::json& m = f.metrics;
   expectConverged(m, 12.0);
   const int64_t signed_in_log = m["decode"]["unwrapped_envelopes"].get<int64_t>();
   const auto& kinds = m["decode"]["per_kind"];
