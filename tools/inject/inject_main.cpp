@@ -137,6 +137,9 @@ struct Sent {
   double wall_s = 0;
   std::string stop_reason = "count reached";
 };
+// The summary's keys are Sent's field names.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(Sent, sent, bytes, publish_failed, first_tick, last_tick, wall_s, stop_reason,
+                                   per_class, per_channel)
 
 // Publishes until the count, the end tick or the duration is reached, the
 // run ends or a signal asks to stop; paced by simulator ticks, by wall time,
@@ -242,17 +245,8 @@ void printSent(const InjectOptions& o, const Sent& s, size_t targets) {
 }
 
 void writeSummary(const std::string& path, const InjectOptions& o, const Sent& s) {
-  nlohmann::json j;
-  j["sent"] = s.sent;
-  j["bytes"] = s.bytes;
-  j["publish_failed"] = s.publish_failed;
+  nlohmann::json j = s;
   j["seed"] = o.seed;
-  j["first_tick"] = s.first_tick;
-  j["last_tick"] = s.last_tick;
-  j["wall_s"] = s.wall_s;
-  j["stop_reason"] = s.stop_reason;
-  j["per_class"] = s.per_class;
-  j["per_channel"] = s.per_channel;
   std::ofstream(path) << j.dump(2) << "\n";
 }
 
