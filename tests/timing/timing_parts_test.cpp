@@ -89,13 +89,18 @@ TEST(LogAudit, CountsWhatAFinishedPublisherReportedButTheLogLacks) {
   EXPECT_FALSE(timing::auditLog(logWithOneAgent(300, 300, true), {1}, k).complete());
 }
 
+// An agent whose loop ran `ticks` ticks and missed `deadline_misses` deadlines.
+timing::AgentFigures loopOf(int64_t ticks, int64_t deadline_misses = 0) {
+  timing::AgentFigures a;
+  a.ticks = ticks;
+  a.deadline_misses = deadline_misses;
+  return a;
+}
+
 TEST(FleetFigures, MissRateAndSlowestAgent) {
-  timing::AgentFigures a, b;
-  a.ticks = 1000;
-  a.deadline_misses = 10;
+  timing::AgentFigures a = loopOf(1000, 10), b = loopOf(1000);
   a.period_mean_us = 10000;
   a.period_p99_us = 11000;
-  b.ticks = 1000;
   b.period_mean_us = 10100;
   b.period_p99_us = 10000;
   const timing::FleetFigures f = timing::fleetFigures({a, b}, 10000);
@@ -108,12 +113,9 @@ TEST(FleetFigures, SkippedPeriodsAreDeadlinesAndMisses) {
   // Agent a stalled once for five periods: 1 late tick + 4 periods skipped,
   // all five counted as misses by the agent (LoopStats); the fleet's rate is
   // over every deadline that came due, not over the ticks that ran.
-  timing::AgentFigures a, b;
-  a.ticks = 996;
+  timing::AgentFigures a = loopOf(996, 5), b = loopOf(1000);
   a.deadlines_skipped = 4;
-  a.deadline_misses = 5;
   a.tick_rate_hz = 99.6;
-  b.ticks = 1000;
   b.tick_rate_hz = 100.0;
   const timing::FleetFigures f = timing::fleetFigures({a, b}, 10000);
   EXPECT_EQ(f.deadlines, 2000);
