@@ -139,7 +139,7 @@ int Bus::handleUntil(int64_t deadline_mono_ns, const std::function<bool()>& stop
   if (direct_) {
     int handled = 0;
     const bool use_lcm = !subscriptions_.empty();
-    wait_fds_.assign(direct_->pollFds().begin(), direct_->pollFds().end());
+    wait_fds_.assign(1, pollfd{direct_->readyFd(), POLLIN, 0});
     if (use_lcm) wait_fds_.push_back(pollfd{lcm_.getFileno(), POLLIN, 0});
     while (true) {
       if (stop && stop()) return handled;

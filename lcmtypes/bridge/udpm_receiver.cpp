@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/epoll.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -108,10 +109,14 @@ struct UdpmReceiver::Fragmented {
   int64_t recv_utime = 0;  // of the first fragment to arrive
 };
 
-UdpmReceiver::UdpmReceiver(const std::string& url) : group_(parseLcmUrl(url)), batch_(new Batch) {}
+UdpmReceiver::UdpmReceiver(const std::string& url) : group_(parseLcmUrl(url)), batch_(new Batch) {
+  epoll_fd_ = epoll_create1(EPOLL_CLOEXEC);
+  if (epoll_fd_ < 0) fail("epoll_create1");
+}
 
 UdpmReceiver::~UdpmReceiver() {
   for (const pollfd& p : pollfds_) close(p.fd);
+  close(epoll_fd_);
 }
 
 void UdpmReceiver::add(const std::string& channel) {
@@ -142,8 +147,16 @@ void UdpmReceiver::add(const std::string& channel) {
     fail("IP_ADD_MEMBERSHIP " + group_.address +
          " (no multicast route? `ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo`)");
   }
+  epoll_event ev{};
+  ev.events = EPOLLIN;
+  ev.data.u64 = pollfds_.size();
+  if (epoll_ctl(epoll_fd_, EPOLL_CTL_ADD, fd, &ev) != 0) {
+    close(fd);
+    fail("epoll_ctl");
+  }
   socket_of_port_[port] = pollfds_.size();
   pollfds_.push_back(pollfd{fd, POLLIN, 0});
+  ready_.resize(pollfds_.size());
   kernel_drops_seen_.push_back(0);
 }
 
@@ -271,7 +284,11 @@ int UdpmReceiver::readBatch(size_t socket_index) {
 int UdpmReceiver::drain(const Deliver& deliver) {
   int delivered = 0;
   std::string channel;
-  for (size_t s = 0; s < pollfds_.size(); ++s) {
+  const int nready = pollfds_.empty() ? 0 : epoll_wait(epoll_fd_, ready_.data(), static_cast<int>(ready_.size()), 0);
+  ready_sockets_.clear();
+  for (int r = 0; r < nready; ++r) ready_sockets_.push_back(static_cast<size_t>(ready_[r].data.u64));
+  std::sort(ready_sockets_.begin(), ready_sockets_.end());
+  for (const size_t s : ready_sockets_) {
     // A full batch means more may be queued: read again until a short one.
     int n;
     do {

@@ -20,11 +20,16 @@
 // Ports: mpudpm sends a channel to base + djb2(channel) % nports (the same
 // rule as LCM's publisher, lcm_url.hpp), udpm to the one port. One socket per
 // port; datagrams of other channels that share a port are counted and skipped.
+// The sockets sit in one epoll set: a drain asks it which sockets hold data
+// and reads only those, and a wait sleeps on its one descriptor, so the cost
+// of a wake-up follows the messages that came, not the number of ports (the
+// simulator of 100 agents holds ~200 sockets and drains at 1 kHz).
 //
 // Threading: one thread only (like lcm::LCM's handle*).
 #pragma once
 
 #include <poll.h>
+#include <sys/epoll.h>
 
 #include <cstdint>
 #include <functional>
@@ -66,12 +71,14 @@ class UdpmReceiver {
   /// Index in pollFds() of the socket that receives `channel` (added before), -1 if none.
   int socketOf(const std::string& channel) const;
 
-  /// The sockets, for poll().
+  /// The sockets, for poll() on chosen channels (socketOf).
   const std::vector<pollfd>& pollFds() const { return pollfds_; }
+  /// One descriptor that polls readable while any socket holds a datagram.
+  int readyFd() const { return epoll_fd_; }
 
-  /// Reads every socket until it would block and delivers each complete
-  /// message of a subscribed channel, socket by socket in arrival order.
-  /// Returns the number delivered.
+  /// Reads every socket that holds data until it would block and delivers
+  /// each complete message of a subscribed channel, socket by socket (in the
+  /// order they were added), each in arrival order. Returns the number delivered.
   int drain(const Deliver& deliver);
 
   const UdpmCounters& counters() const { return counters_; }
@@ -89,6 +96,9 @@ class UdpmReceiver {
   std::unordered_set<std::string> channels_;
   std::map<int, size_t> socket_of_port_;  // port -> index in pollfds_
   std::vector<pollfd> pollfds_;
+  int epoll_fd_ = -1;
+  std::vector<epoll_event> ready_;    // epoll_wait's answer
+  std::vector<size_t> ready_sockets_;  // its socket indices, sorted
   std::vector<int64_t> kernel_drops_seen_;  // per socket: SO_RXQ_OVFL as last reported
   // One batch of datagrams at a time (recvmmsg into fixed slots).
   static constexpr int kSlots = 16;

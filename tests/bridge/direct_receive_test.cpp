@@ -3,12 +3,14 @@
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
+#include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <cstring>
 #include <lcm/lcm-cpp.hpp>
 #include <numeric>
+#include <set>
 
 #include "bridge/bus.hpp"
 #include "bridge/channels.hpp"
@@ -149,6 +151,39 @@ TEST(DirectReceive, ForeignAndBrokenDatagramsAreCountedAndDropped) {
   ASSERT_EQ(got.size(), 1u);
   EXPECT_EQ(got[0], std::vector<uint8_t>(ok, ok + 4));
   EXPECT_EQ(rx.counters().malformed, 3);
+}
+
+// readyFd() polls readable while any socket holds data, and a drain reads
+// what the sockets that hold data have, in the order the channels were added,
+// whichever of many ports they came on.
+TEST(DirectReceive, ReadyFdWakesForAnyOfManySocketsAndDrainTakesWhatTheyHold) {
+  Bus pub(kUrl);
+  UdpmReceiver rx(kUrl);
+  const LcmGroup g = parseLcmUrl(kUrl);
+  std::vector<std::string> channels;  // one per port
+  std::set<int> ports;
+  for (int id = 1; ports.size() < 40; ++id)
+    if (ports.insert(portForChannel(g, poseChannel(id))).second) channels.push_back(poseChannel(id));
+  for (const std::string& c : channels) rx.add(c);
+  ASSERT_EQ(rx.pollFds().size(), channels.size());
+  const auto readable = [&](int timeout_ms) {
+    pollfd p{rx.readyFd(), POLLIN, 0};
+    return poll(&p, 1, timeout_ms) == 1;
+  };
+  EXPECT_FALSE(readable(0));
+  // Published last-added first: the drain still hands them on in added order.
+  const std::vector<size_t> sent{39, 20, 3};
+  for (size_t i : sent) pub.publish(channels[i], makePose(static_cast<int>(i), 0));
+  EXPECT_TRUE(readable(1000));
+  std::vector<std::string> got;
+  const int64_t give_up = monoNowNs() + kSecond;
+  while (got.size() < sent.size() && monoNowNs() < give_up) {
+    rx.drain([&](const std::string& c, const uint8_t*, size_t, int64_t) { got.push_back(c); });
+    if (got.size() < sent.size()) usleep(1000);
+  }
+  EXPECT_EQ(got, (std::vector<std::string>{channels[3], channels[20], channels[39]}));
+  EXPECT_FALSE(readable(0)) << "nothing left once drained";
+  EXPECT_EQ(rx.drain([](const std::string&, const uint8_t*, size_t, int64_t) {}), 0);
 }
 
 TEST(DirectReceive, HandleUntilAnySleepsThroughOtherChannelsButHandlesThem) {
