@@ -73,10 +73,16 @@ class LockstepClock : public TickClock {
 class SteadyClock : public TickClock {
  public:
   SteadyClock(const scenario::ScenarioSpec& spec, autonomy::AgentLoop& loop, bridge::Bus& bus)
-      : dt_s_(spec.timing.dt_control_s), period_ns_(periodNs(spec)), loop_(loop), bus_(bus) {}
+      : dt_s_(spec.timing.dt_control_s),
+        period_ns_(periodNs(spec)),
+        phase_ns_(spec.agentPhaseNs(loop.id())),
+        loop_(loop),
+        bus_(bus) {}
 
   Tick next() override {
-    if (deadline_ns_ < 0) deadline_ns_ = bridge::monoNowNs();  // the first period starts now
+    // The first period starts now (the simulator's first tick is in) plus
+    // this agent's phase.
+    if (deadline_ns_ < 0) deadline_ns_ = bridge::monoNowNs() + phase_ns_;
     bridge::sleepUntilMono(deadline_ns_);
     Tick t;
     t.wake_ns = bridge::monoNowNs();
@@ -102,7 +108,7 @@ class SteadyClock : public TickClock {
 
  private:
   const double dt_s_;
-  const int64_t period_ns_;
+  const int64_t period_ns_, phase_ns_;
   autonomy::AgentLoop& loop_;
   bridge::Bus& bus_;
   int64_t deadline_ns_ = -1;

@@ -6,7 +6,8 @@
 //              lockstep_timeout_s with the simulator's tick in (a barrier
 //              timeout, counted); its time is k dt. No deadlines, no misses.
 //   real time  a step runs on each absolute 100 Hz deadline
-//              (clock_nanosleep TIMER_ABSTIME) with the newest data; its time
+//              (clock_nanosleep TIMER_ABSTIME), offset by the agent's phase
+//              (timing.agent_phase_step_s), with the newest data; its time
 //              is the newest tick's plus how long ago that arrived, so time
 //              advances every period even without new data. Deadlines are
 //              counted strictly (LoopStats).

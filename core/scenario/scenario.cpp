@@ -30,6 +30,7 @@ void loadTiming(const Node& n, Timing& t) {
   if (t.dt_physics_s > t.dt_control_s) n.fail("dt_physics_s", "must not exceed dt_control_s");
   const double ratio = t.dt_control_s / t.dt_physics_s;
   if (std::abs(ratio - std::round(ratio)) > 1e-6) n.fail("dt_physics_s", "dt_control_s must be a whole multiple of it");
+  t.agent_phase_step_s = n.getInRange("agent_phase_step_s", 0.0, t.dt_control_s, t.agent_phase_step_s);
   t.lockstep_timeout_s = n.getPositive("lockstep_timeout_s", t.lockstep_timeout_s);
   t.lockstep_dead_after = static_cast<int>(n.getInt("lockstep_dead_after", t.lockstep_dead_after));
   if (t.lockstep_dead_after < 1) n.fail("lockstep_dead_after", "must be >= 1");
@@ -193,6 +194,12 @@ std::vector<int> ScenarioSpec::allIds() const {
   std::vector<int> out;
   for (int id = 1; id <= numAgents(); ++id) out.push_back(id);
   return out;
+}
+
+int64_t ScenarioSpec::agentPhaseNs(int id) const {
+  const int64_t period_ns = std::llround(timing.dt_control_s * 1e9);
+  const int64_t step_ns = std::llround(timing.agent_phase_step_s * 1e9);
+  return (static_cast<int64_t>(id - 1) * step_ns) % period_ns;
 }
 
 namespace {

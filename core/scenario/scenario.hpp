@@ -29,6 +29,10 @@ const char* toString(Role r);
 struct Timing {
   double dt_control_s = 0.01;         // [s] agent loop and publication period (100 Hz)
   double dt_physics_s = 0.001;        // [s] physics and inner-loop step (1 kHz)
+  // [s] real time: agent i's deadlines lie (i x this) mod dt_control_s after
+  // the grid it joined, so that the agents of one host do not all wake at
+  // the same instant and queue for its cores (0: every agent on one grid).
+  double agent_phase_step_s = 0.0003;
   double lockstep_timeout_s = 1.0;    // [s wall] sim waits this long for one tick's commands
   int lockstep_dead_after = 3;        // consecutive timeouts before the sim stops waiting for an agent
   double start_timeout_s = 30.0;      // [s wall] wait for every agent to be ready
@@ -139,6 +143,9 @@ struct ScenarioSpec {
   bool isPhysical(int id) const { return roleOf(id) != Role::Virtual; }
   std::vector<int> physicalIds() const;
   std::vector<int> allIds() const;
+  /// Real time: agent `id`'s deadlines lie this far [ns] after the grid it
+  /// joins, ((id - 1) x timing.agent_phase_step_s) mod dt_control_s.
+  int64_t agentPhaseNs(int id) const;
 };
 
 struct LoadOptions {

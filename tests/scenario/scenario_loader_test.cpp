@@ -97,6 +97,19 @@ TEST(ScenarioLoader, ThePaperScenarioReadsAsWritten) {
   ASSERT_EQ(s.start_positions.size(), 7u);
 }
 
+TEST(ScenarioSpec, AgentPhasesStepThroughThePeriodAndWrap) {
+  ScenarioSpec s;
+  s.timing.dt_control_s = 0.01;
+  s.timing.agent_phase_step_s = 0.0001;
+  EXPECT_EQ(s.agentPhaseNs(1), 0);
+  EXPECT_EQ(s.agentPhaseNs(7), 600'000);
+  EXPECT_EQ(s.agentPhaseNs(100), 9'900'000);
+  EXPECT_EQ(s.agentPhaseNs(101), 0) << "agent 101 shares agent 1's phase";
+  EXPECT_EQ(s.agentPhaseNs(250), 4'900'000);
+  s.timing.agent_phase_step_s = 0.0;
+  EXPECT_EQ(s.agentPhaseNs(7), 0) << "0: every agent on one grid";
+}
+
 TEST(ScenarioLoader, TheUnchangedCopyLoads) {
   // The variants below fail for the line they change, not for the copying.
   EXPECT_FALSE(load(variant("seed: 1", "seed: 1")).thrown);
@@ -126,6 +139,8 @@ const BadLine kBadLines[] = {
      "scenario.timing.failsafe_land_after_s", "must be >= 0"},
     {"PhysicsStepNotDividingControlStep", "  mode: lockstep\n", "  mode: lockstep\n  timing: {dt_physics_s: 0.003}\n",
      "scenario.timing.dt_physics_s", "whole multiple"},
+    {"AgentPhaseStepLongerThanAPeriod", "  mode: lockstep\n", "  mode: lockstep\n  timing: {agent_phase_step_s: 0.02}\n",
+     "scenario.timing.agent_phase_step_s", "must be in [0, 0.01]"},
     {"UnknownMode", "mode: lockstep", "mode: fast", "scenario.mode", "not one of"},
     {"NotANumber", "takeoff_s: 6.0", "takeoff_s: soon", "scenario.mission.takeoff_s", "expected a number"},
 };
