@@ -46,10 +46,10 @@ if(TARGET swarm_timing)
   target_link_libraries(nothing_lost_test PRIVATE swarm_faulttest swarm_timing GTest::gtest GTest::gtest_main)
   add_dependencies(nothing_lost_test ${SWARM_FAULT_BINARIES})
   swarm_add_fault_test(nothing_lost_test NothingLost.LoggerHoldsEveryPublishedMessage 240)
-  swarm_add_fault_test(nothing_lost_test NothingLost.HundredAgentsInRealTimeReportExactlyWhatTheLogLacks 300)
+  swarm_add_fault_test(nothing_lost_test NothingLost.HundredAgentsHoldRealTimeAndReportExactlyWhatTheLogLacks 300)
   # 100 real-time agent processes take both cores: ctest runs nothing beside
   # it (a real-time test next to it misses its deadlines on the load, not on
   # its own behaviour: the multi-host partition row failed that way under -j 2).
-  set_tests_properties(nothing_lost_test_NothingLost_HundredAgentsInRealTimeReportExactlyWhatTheLogLacks
+  set_tests_properties(nothing_lost_test_NothingLost_HundredAgentsHoldRealTimeAndReportExactlyWhatTheLogLacks
                        PROPERTIES PROCESSORS 2)
 endif()

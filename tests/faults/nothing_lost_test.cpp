@@ -8,10 +8,11 @@
 //
 // CI flies the scalable grid with kAgents agents in lockstep (every agent
 // publishes every tick, the simulator waits for them: the same message load
-// per simulated second as real time, without the timing). A 100-agent
-// real-time run on 2 cores may lose messages (the kernel drops datagrams
-// when a receive buffer is full): the second test does not ask it to lose
-// none, but that the launcher's audit says exactly what the log lacks.
+// per simulated second as real time, without the timing). The second test
+// flies 100 agent processes in real time on 2 cores: they must hold real
+// time (real-time factor >= 0.99, at most 1% of deadlines missed counted
+// strictly, no datagram dropped by the kernel), and the launcher's audit
+// must say exactly what the log lacks, if anything.
 #include <filesystem>
 
 #include "fault_support.hpp"
@@ -96,18 +97,45 @@ TEST_F(NothingLost, LoggerHoldsEveryPublishedMessage) {
             " sequence holes); kernel UDP receive-buffer drops " + std::to_string(a.kernel.rcvbuf_errors) + ".");
 }
 
-TEST_F(NothingLost, HundredAgentsInRealTimeReportExactlyWhatTheLogLacks) {
+TEST_F(NothingLost, HundredAgentsHoldRealTimeAndReportExactlyWhatTheLogLacks) {
   constexpr int kMany = 100;
   constexpr double kSeconds = 10.0;
-  describe("what is lost is reported (" + std::to_string(kMany) + " agents, real time)",
+  describe("100 agent processes hold real time; what is lost is reported",
            "none: config/scenarios/scale_grid.yaml --agents " + std::to_string(kMany) + ", real time, " +
-               fmt(kSeconds, 0) + " s on 2 cores; the launcher's per-channel audit against the log");
+               fmt(kSeconds, 0) + " s on 2 cores; strict deadline misses, kernel drops, the launcher's audit");
   const std::string dir = freshDir("fault_hundred_agents_audit");
+  const swarm::timing::UdpCounters before = swarm::timing::readUdpCounters();
   const auto r = runLaunch({source("config/scenarios/scale_grid.yaml"), "--agents", std::to_string(kMany), "--mode",
                             "realtime", "--duration", fmt(kSeconds, 0), "--no-report", "--allow-incomplete-log",
                             "--quiet"},
                            dir, 300.0);
+  const swarm::timing::UdpCounters after = swarm::timing::readUdpCounters();
   ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  // Real time held, counted strictly from every agent process's final
+  // status: a deadline that passed without its tick's output is a miss
+  // (late ticks and the periods skipped after an overrun).
+  const swarm::timing::RunLog log = swarm::timing::readRunLog(dir + "/swarm.lcmlog");
+  int64_t deadlines = 0, misses = 0, skipped = 0;
+  for (const auto& [key, p] : log.agents) {
+    if (!p.last) continue;
+    deadlines += p.last->ticks + p.last->deadlines_skipped;
+    misses += p.last->deadline_misses;
+    skipped += p.last->deadlines_skipped;
+  }
+  ASSERT_TRUE(log.sim_last.has_value()) << "the simulator's status is in the log";
+  const double rtf = log.sim_last->realtime_factor;
+  const double miss_rate = deadlines > 0 ? static_cast<double>(misses) / static_cast<double>(deadlines) : 1.0;
+  const swarm::timing::UdpCounters kernel = after - before;
+  EXPECT_GE(rtf, 0.99) << "simulated seconds per wall second";
+  EXPECT_GT(deadlines, static_cast<int64_t>(kMany * kSeconds * 100 * 0.9)) << "every agent ticked";
+  EXPECT_LE(miss_rate, 0.01) << misses << " of " << deadlines << " deadlines missed (" << skipped << " skipped)";
+  ASSERT_TRUE(kernel.valid);
+  EXPECT_EQ(kernel.rcvbuf_errors, 0) << "no datagram found a full receive buffer";
+  row_["realtime_factor"] = rtf;
+  row_["deadlines"] = deadlines;
+  row_["deadline_misses"] = misses;
+  row_["kernel_rcvbuf_errors"] = kernel.rcvbuf_errors;
   const nlohmann::json la = readJson(dir + "/log_audit.json");
   ASSERT_TRUE(la.contains("channels")) << la.dump(1).substr(0, 2000);
   EXPECT_TRUE(la["unreported_processes"].empty()) << la["unreported_processes"].dump();
@@ -140,9 +168,11 @@ TEST_F(NothingLost, HundredAgentsInRealTimeReportExactlyWhatTheLogLacks) {
   row_["messages_reported"] = published;
   row_["messages_logged"] = logged;
   row_["messages_missing"] = missing;
-  behaviour("the launcher's audit: " + std::to_string(logged) + " of " + std::to_string(published) +
-            " published messages in the log (" + std::to_string(missing) +
-            " missing), equal on every channel to a count of the log itself.");
+  behaviour("real-time factor " + fmt(rtf, 3) + ", " + std::to_string(misses) + " of " + std::to_string(deadlines) +
+            " deadlines missed (" + fmt(100.0 * miss_rate, 2) + "%, strict), " +
+            std::to_string(kernel.rcvbuf_errors) + " kernel receive-buffer drops; the launcher's audit: " +
+            std::to_string(logged) + " of " + std::to_string(published) + " published messages in the log (" +
+            std::to_string(missing) + " missing), equal on every channel to a count of the log itself.");
 }
 
 }  // namespace
