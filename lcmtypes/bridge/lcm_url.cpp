@@ -82,7 +82,10 @@ int choosePortCount(const std::vector<std::string>& channels, int min_ports, int
   std::vector<int> load;
   for (int n = min_ports; n <= max_ports; ++n) {
     load.assign(static_cast<size_t>(n), 0);
-    for (uint32_t h : internal) load[h % n] = 1000000;  // a port no channel should share
+    // Ports no channel should share: the internal channels' and the base
+    // port, which every lcm::LCM's reader thread also listens on.
+    load[0] = 1000000;
+    for (uint32_t h : internal) load[h % n] = 1000000;
     long cost = 0;
     for (uint32_t h : hashes) cost += load[h % n]++;
     if (best_cost < 0 || cost < best_cost) {

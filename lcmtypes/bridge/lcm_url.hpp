@@ -34,9 +34,10 @@ int portForChannel(const LcmGroup& group, const std::string& channel);
 const std::vector<std::string>& lcmInternalChannels();
 
 /// The mpudpm port count in [min_ports, max_ports] that spreads `channels`
-/// best: first, none of them on a port of LCM's internal channels (that
-/// traffic would wake the reader thread of every LCM process, subscribed or
-/// not); then the fewest channels that share a port. Ties: the smallest count.
+/// best: first, none of them on a port of LCM's internal channels or on the
+/// base port (that traffic wakes the reader thread of every LCM process,
+/// subscribed or not); then the fewest channels that share a port. Ties:
+/// the smallest count.
 int choosePortCount(const std::vector<std::string>& channels, int min_ports, int max_ports);
 
 /// The LCM URL of a swarm of num_agents whose scenario names none: mpudpm

@@ -1,6 +1,8 @@
 // The LCM URL and port rules the direct receive path depends on (no sockets).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <map>
 #include <stdexcept>
 
@@ -49,6 +51,7 @@ int sharedPorts(const std::vector<std::string>& channels, int nports) {
   g.multiport = true;
   g.nports = nports;
   std::map<int, int> load;
+  load[g.base_port] = 1000;
   for (const auto& c : lcmInternalChannels()) load[portForChannel(g, c)] = 1000;
   int shared = 0;
   for (const auto& c : channels) shared += load[portForChannel(g, c)]++;
@@ -56,7 +59,7 @@ int sharedPorts(const std::vector<std::string>& channels, int nports) {
 }
 
 TEST(LcmUrl, ChosenPortCountKeepsTheSwarmOffLcmsInternalPorts) {
-  for (int n : {5, 7, 25, 100}) {
+  for (int n : {5, 7, 25, 50, 100, 200, 250}) {
     const std::vector<std::string> channels = swarmChannels(n);
     const int lo = 4 * static_cast<int>(channels.size());
     const int nports = choosePortCount(channels, lo, lo + 100);
@@ -66,6 +69,18 @@ TEST(LcmUrl, ChosenPortCountKeepsTheSwarmOffLcmsInternalPorts) {
     EXPECT_LT(shared, 1000) << n << " agents: a swarm channel shares a port with LCM's internal channels";
     // The choice is never worse than the range's first count.
     EXPECT_LE(shared, sharedPorts(channels, lo));
+  }
+  // 50 agents: without the base port kept free, 875 ports put SWARM_CMD_13 on
+  // it, and every process's LCM thread woke at each of its commands.
+  {
+    const std::vector<std::string> channels = swarmChannels(50);
+    const int lo = std::clamp(4 * static_cast<int>(channels.size()), 64, 900);
+    const int nports = choosePortCount(channels, lo, lo + 100);
+    EXPECT_NE(nports, 875);
+    LcmGroup g;
+    g.multiport = true;
+    g.nports = nports;
+    for (const std::string& c : channels) EXPECT_NE(portForChannel(g, c), g.base_port) << c << " on the base port";
   }
   // 7 agents at the old fixed count (4 ports per channel = 172): SWARM_TICK
   // landed on #!mpudpm_CH2PRT_REQ's port and woke every process's LCM thread.
