@@ -5,7 +5,7 @@ target_link_libraries(swarm_supervisor PUBLIC swarm_process)
 
 add_executable(swarm-launch launch_main.cpp launch_options.cpp launch_run.cpp event_log.cpp after_flight.cpp
                             launch_timing.cpp run_validation.cpp logger_warmup.cpp recorder_check.cpp
-                            agent_command.cpp port_wait.cpp)
+                            agent_command.cpp port_wait.cpp recorder_ready.cpp)
 target_link_libraries(swarm-launch PRIVATE swarm_supervisor swarm_logio swarm_lcm_tools swarm_scenario swarm_dynamics swarm_world swarm_bridge
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS swarm-launch)

@@ -14,6 +14,7 @@
 #include "formation/formation_writer.hpp"
 #include "logger_warmup.hpp"
 #include "port_wait.hpp"
+#include "recorder_ready.hpp"
 
 namespace fs = std::filesystem;
 
@@ -145,8 +146,14 @@ int LaunchRun::prepare() {
 }
 
 int LaunchRun::startRecorder() {
+  // The recorder must be listening before the first channel is announced, on
+  // every port of the range (logger_warmup.hpp). swarm-record says so (its
+  // first acknowledgement); the stock logger cannot, so it gets the pause.
+  constexpr double kRecorderListens_s = 0.3;
+  std::unique_ptr<RecorderReady> ready;
   try {
     if (recorder_barrier_) {
+      ready = std::make_unique<RecorderReady>(plan_.lcm_url);
       // On the lockstep critical path: at normal priority, with no queue
       // limit (the barrier bounds how far it can fall behind).
       std::vector<std::string> argv{o_.recorder, "-q", "--barrier", "--out", log_path_};
@@ -178,9 +185,10 @@ int LaunchRun::startRecorder() {
     ev_->note("error", e.what());
     return 5;
   }
-  // The logger must be listening before the first channel is announced,
-  // on every port of the range (logger_warmup.hpp).
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  if (ready)
+    ready->await(kRecorderListens_s);  // not heard by then: go on, as after the pause
+  else
+    std::this_thread::sleep_for(std::chrono::duration<double>(kRecorderListens_s));
   if (!sup_.reap().empty()) {
     ev_->note("error", "lcm-logger exited at start, see " + o_.out_dir + "/logs/logger.log");
     return 5;
