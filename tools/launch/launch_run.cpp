@@ -198,13 +198,9 @@ int LaunchRun::startRecorder() {
 
 void LaunchRun::warmUpRecorder() {
   try {
-    std::vector<std::string> channels{bridge::kAffineChannel, bridge::kTickChannel, bridge::kEventChannel,
-                                      bridge::kSimStatusChannel, bridge::kRunInfoChannel};
-    for (int id : plan_.agent_ids)
-      for (const std::string& c : {bridge::senseChannel(id), bridge::commandChannel(id), bridge::poseChannel(id),
-                                   bridge::statusChannel(id)})
-        channels.push_back(c);
-    const int warmed = warmUpLoggerPorts(plan_.lcm_url, channels);
+    // Agents are numbered 1..N (ScenarioSpec::allIds).
+    const int warmed =
+        warmUpLoggerPorts(plan_.lcm_url, bridge::swarmChannels(static_cast<int>(plan_.agent_ids.size())));
     if (warmed > 0) ev_->note("info", "lcm-logger joined the run's " + std::to_string(warmed) + " ports before the run");
   } catch (const std::exception& e) {
     ev_->note("warning", std::string("could not warm up the logger's ports: ") + e.what() +

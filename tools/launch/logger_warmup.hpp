@@ -26,7 +26,4 @@ namespace swarm::launch {
 /// Throws std::runtime_error when LCM cannot start on the URL.
 int warmUpLoggerPorts(const std::string& lcm_url, const std::vector<std::string>& channels, double settle_s = 0.3);
 
-/// The port index (0..nports-1) mpudpm gives `channel` (as lcm_mpudpm.c does).
-int mpudpmPortIndex(const std::string& channel, int nports);
-
 }  // namespace swarm::launch
