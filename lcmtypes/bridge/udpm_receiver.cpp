@@ -216,19 +216,15 @@ bool UdpmReceiver::parse(size_t slot, std::string* channel, const uint8_t** data
     ++counters_.malformed;
     return false;
   }
+  // A message is its sender and sequence number. A sender's next message
+  // may be read before the rest of this one when it went to another port
+  // (the sockets are read one after the other), so a partial message is not
+  // given up when its sender's next one starts, only when kMaxPartialMessages
+  // newer ones are waiting.
   const sockaddr_in& from = batch_->from[i];
   Fragmented* f = nullptr;
-  for (auto it = fragments_.begin(); it != fragments_.end();) {
-    Fragmented& g = **it;
-    if (sameSender(g.from, from) && g.seqno != seqno) {
-      // A sender moved on to its next message: the old one will not complete.
-      counters_.fragments_dropped += g.received;
-      it = fragments_.erase(it);
-      continue;
-    }
-    if (sameSender(g.from, from)) f = &g;
-    ++it;
-  }
+  for (const auto& g : fragments_)
+    if (sameSender(g->from, from) && g->seqno == seqno) f = g.get();
   if (f != nullptr && (f->data.size() != total || f->have.size() != frag_count)) {
     ++counters_.malformed;
     return false;

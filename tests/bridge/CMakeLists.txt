@@ -7,7 +7,7 @@ target_link_libraries(direct_receive_test PRIVATE swarm_bridge GTest::gtest GTes
 foreach(t MessagesPublishedByLcmArriveInOrderWithTheKernelsStamp LongMessagesAreReassembledFromLcmsFragments DatagramsTheKernelDropsAreCounted
           ForeignAndBrokenDatagramsAreCountedAndDropped
           HandleUntilAnySleepsThroughOtherChannelsButHandlesThem WorksOnASingleGroupPortAndBesideRegexSubscriptions
-          ReadyFdWakesForAnyOfManySocketsAndDrainTakesWhatTheyHold)
+          ReadyFdWakesForAnyOfManySocketsAndDrainTakesWhatTheyHold ALongMessageSurvivesItsSendersNextOneOnAnotherPort)
   add_test(NAME DirectReceive.${t}
            COMMAND ${PROJECT_SOURCE_DIR}/tests/netns_run.sh $<TARGET_FILE:direct_receive_test> --gtest_filter=DirectReceive.${t})
   set_tests_properties(DirectReceive.${t} PROPERTIES LABELS "system" TIMEOUT 60 FAIL_REGULAR_EXPRESSION "${SWARM_NO_TEST_RAN}")

@@ -153,6 +153,57 @@ TEST(DirectReceive, ForeignAndBrokenDatagramsAreCountedAndDropped) {
   EXPECT_EQ(rx.counters().malformed, 3);
 }
 
+// One sender's two long messages on two ports: the second (on the socket
+// read first) arrives while the first is still half in. Both complete.
+TEST(DirectReceive, ALongMessageSurvivesItsSendersNextOneOnAnotherPort) {
+  UdpmReceiver rx(kUrl);
+  const LcmGroup g = parseLcmUrl(kUrl);
+  const std::string a = "LONG_A", b = "LONG_B";
+  ASSERT_NE(portForChannel(g, a), portForChannel(g, b));
+  rx.add(b);  // socket 0: read before a's
+  rx.add(a);
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  // An LC03 fragment: seqno, total size, offset, fragment number and count;
+  // fragment 0 carries the channel.
+  auto fragment = [&](const std::string& channel, uint32_t seqno, const std::vector<uint8_t>& body, uint32_t offset,
+                      uint16_t no, uint16_t count) {
+    std::vector<uint8_t> d{'L', 'C', '0', '3'};
+    for (uint32_t v : {seqno, static_cast<uint32_t>(body.size()), offset})
+      for (int k = 3; k >= 0; --k) d.push_back(static_cast<uint8_t>(v >> (8 * k)));
+    for (uint16_t v : {no, count})
+      for (int k = 1; k >= 0; --k) d.push_back(static_cast<uint8_t>(v >> (8 * k)));
+    if (no == 0) d.insert(d.end(), channel.begin(), channel.end() + 1);
+    const size_t half = body.size() / 2;
+    d.insert(d.end(), body.begin() + (no == 0 ? 0 : half), no == 0 ? body.begin() + half : body.end());
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    inet_aton(g.address.c_str(), &to.sin_addr);
+    to.sin_port = htons(static_cast<uint16_t>(portForChannel(g, channel)));
+    ASSERT_EQ(sendto(fd, d.data(), d.size(), 0, reinterpret_cast<sockaddr*>(&to), sizeof to),
+              static_cast<ssize_t>(d.size()));
+  };
+  std::vector<uint8_t> body_a(2000), body_b(3000);
+  std::iota(body_a.begin(), body_a.end(), 0);
+  std::iota(body_b.begin(), body_b.end(), 7);
+  std::vector<std::pair<std::string, std::vector<uint8_t>>> got;
+  const auto drain = [&] {
+    usleep(20000);  // loopback delivery
+    rx.drain([&](const std::string& c, const uint8_t* d, size_t n, int64_t) { got.emplace_back(c, std::vector<uint8_t>(d, d + n)); });
+  };
+  fragment(a, 1, body_a, 0, 0, 2);  // a's first half...
+  drain();
+  fragment(b, 2, body_b, 0, 0, 2);  // ...the sender's next message, whole...
+  fragment(b, 2, body_b, 1500, 1, 2);
+  fragment(a, 1, body_a, 1000, 1, 2);  // ...and a's second half
+  drain();
+  close(fd);
+  ASSERT_EQ(got.size(), 2u) << "fragments dropped " << rx.counters().fragments_dropped;
+  EXPECT_EQ(got[0], std::make_pair(b, body_b));
+  EXPECT_EQ(got[1], std::make_pair(a, body_a));
+  EXPECT_EQ(rx.counters().fragments_dropped, 0);
+}
+
 // readyFd() polls readable while any socket holds data, and a drain reads
 // what the sockets that hold data have, in the order the channels were added,
 // whichever of many ports they came on.
